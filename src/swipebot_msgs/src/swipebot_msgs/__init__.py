@@ -1,0 +1,1 @@
+"""SwipeBot's shared contract: messages (generated) and the semantic classes loader."""

@@ -1,0 +1,25 @@
+# Enter the SwipeBot environment:  source tools/env.sh
+# The venv (torch, pybullet) first, then Debian's /usr/bin (ROS tools and the
+# python3 that has rospy), then the catkin devel space. The master and nodes
+# advertise loopback unless ROS_IP / ROS_HOSTNAME / ROS_MASTER_URI say otherwise.
+_swipebot_root="$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")/.." && pwd)"
+export SWIPEBOT_ROOT="$_swipebot_root"
+export VIRTUAL_ENV="$_swipebot_root/.venv"
+export PATH="$VIRTUAL_ENV/bin:/usr/bin:/bin:$PATH"
+if [ -f "$_swipebot_root/devel/setup.bash" ]; then
+  # shellcheck disable=SC1091
+  source "$_swipebot_root/devel/setup.bash"
+else
+  echo "swipebot: no devel space yet; run 'make build'" >&2
+fi
+# The root package 'swipebot' (the stack metapackage, home of tests/).
+case ":${ROS_PACKAGE_PATH:-}:" in
+  *":$_swipebot_root:"*) ;;
+  *) export ROS_PACKAGE_PATH="${ROS_PACKAGE_PATH:+$ROS_PACKAGE_PATH:}$_swipebot_root" ;;
+esac
+if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
+  export ROS_HOSTNAME=localhost
+fi
+export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
+export PYTHONDONTWRITEBYTECODE=1
+unset _swipebot_root
