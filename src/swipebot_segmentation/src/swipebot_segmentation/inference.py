@@ -1,0 +1,83 @@
+"""Inference: RGB image -> class labels + confidence at the image's size (ROS-free).
+
+This is the one path from a colour image to labels: the node, the ``evaluate`` CLI and the
+latency benchmark all call :meth:`Segmenter.predict`, so the figures measure what the robot runs.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import torch
+
+from .models import load_model_file
+
+
+class InputError(ValueError):
+    """An input image the segmenter cannot use (wrong shape or dtype)."""
+
+
+class Segmenter:
+    """A network in eval mode plus its input size and normalisation."""
+
+    def __init__(self, model, mean, std, input_size: tuple[int, int], device: str = "cpu", meta: dict | None = None):
+        self.device = torch.device(device)
+        self.model = model.to(self.device).eval()
+        self.input_size = (int(input_size[0]), int(input_size[1]))
+        self.meta = dict(meta or {})
+        # Normalisation folded into one multiply-add on uint8 input: (x / 255 - mean) / std.
+        mean_t = torch.tensor(mean, dtype=torch.float32, device=self.device).view(1, 3, 1, 1)
+        std_t = torch.tensor(std, dtype=torch.float32, device=self.device).view(1, 3, 1, 1)
+        self._scale = 1.0 / (255.0 * std_t)
+        self._shift = -mean_t / std_t
+
+    @classmethod
+    def from_file(cls, path: str, class_names=None, device="cpu", input_size=None) -> Segmenter:
+        """Load a model file (see ``models``); ``input_size`` None = the size it was trained at."""
+        model, meta = load_model_file(path, class_names)
+        size = tuple(input_size) if input_size else tuple(meta["input_size"])
+        return cls(model, meta["mean"], meta["std"], size, device, meta)
+
+    @torch.inference_mode()
+    def predict_small(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Labels (uint8) and confidence (float32) at the network's input size."""
+        if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
+            raise InputError("expected an HxWx3 uint8 RGB image, got shape %s dtype %s" % (rgb.shape, rgb.dtype))
+        w, h = self.input_size
+        if rgb.shape[:2] != (h, w):
+            rgb = cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
+        x = torch.from_numpy(np.ascontiguousarray(rgb)).to(self.device).permute(2, 0, 1).unsqueeze(0).float()
+        x = x * self._scale + self._shift
+        logits = self.model(x)["out"]
+        conf, labels = torch.softmax(logits, dim=1).max(dim=1)
+        return labels[0].to(torch.uint8).cpu().numpy(), conf[0].float().cpu().numpy()
+
+    def predict(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Labels (uint8 class ids) and confidence (float32 softmax probability) at ``rgb``'s size.
+
+        The network runs at ``input_size``; its outputs are resized back with nearest neighbour
+        (labels stay class ids).
+        """
+        labels, conf = self.predict_small(rgb)
+        h, w = rgb.shape[:2]
+        if labels.shape != (h, w):
+            labels = cv2.resize(labels, (w, h), interpolation=cv2.INTER_NEAREST)
+            conf = cv2.resize(conf, (w, h), interpolation=cv2.INTER_NEAREST)
+        return labels, conf
+
+
+def palette_array(classes) -> np.ndarray:
+    """(256, 3) uint8 RGB colour per label value (from semantic_classes.yaml; unused ids black)."""
+    return np.asarray(classes.palette(), dtype=np.uint8)
+
+
+def overlay(rgb: np.ndarray, labels: np.ndarray, palette: np.ndarray, alpha: float = 0.5) -> np.ndarray:
+    """``rgb`` with the class colour blended in (weight ``alpha``) on every non-background pixel."""
+    if labels.shape != rgb.shape[:2]:
+        raise InputError("labels %s and image %s differ in size" % (labels.shape, rgb.shape[:2]))
+    out = rgb.copy()
+    fg = labels != 0
+    if fg.any():
+        colours = palette[labels[fg]].astype(np.float32)
+        out[fg] = ((1.0 - alpha) * rgb[fg].astype(np.float32) + alpha * colours + 0.5).astype(np.uint8)
+    return out

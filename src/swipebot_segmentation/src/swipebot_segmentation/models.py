@@ -1,0 +1,177 @@
+"""Segmentation networks (torchvision) and the model file format (ROS-free).
+
+Every network is built with ``weights=None, weights_backbone=None``: nothing is ever downloaded.
+A user-given local checkpoint (a torchvision/ImageNet/COCO state_dict file, or one of our model
+files) may initialise the network: tensors whose names and shapes match are copied, the rest
+(typically the class-count-dependent last layers) keep their fresh initialisation.
+
+Model file (``torch.save`` of a plain dict, loadable with ``torch.load(weights_only=True)``):
+
+=================  ==========================================================================
+``format``         ``"swipebot_segmentation/1"``
+``arch``           one of :data:`ARCHITECTURES`
+``num_classes``    network outputs; must equal ``SemanticClasses.num_classes`` of the node
+``class_names``    names by id (``""`` for unused ids)
+``input_size``     ``[width, height]`` the model was trained at (the node's default input size)
+``mean``, ``std``  per-channel RGB normalisation of images scaled to [0, 1]
+``state_dict``     the network's weights (no auxiliary head)
+``info``           free-form dict of strings / numbers (training command, epochs, metrics)
+=================  ==========================================================================
+"""
+
+from __future__ import annotations
+
+import os
+
+import torch
+from torchvision.models import segmentation as tvseg
+
+FORMAT = "swipebot_segmentation/1"
+IMAGENET_MEAN = (0.485, 0.456, 0.406)
+IMAGENET_STD = (0.229, 0.224, 0.225)
+
+ARCHITECTURES = {
+    "lraspp_mobilenet_v3_large": tvseg.lraspp_mobilenet_v3_large,
+    "deeplabv3_mobilenet_v3_large": tvseg.deeplabv3_mobilenet_v3_large,
+    "fcn_resnet101": tvseg.fcn_resnet101,
+    "deeplabv3_resnet101": tvseg.deeplabv3_resnet101,
+}
+"""The paper's FCN-ResNet101 and DeepLabv3-ResNet101, and the two CPU real-time networks."""
+
+DEFAULT_ARCH = "lraspp_mobilenet_v3_large"
+_REQUIRED_KEYS = ("format", "arch", "num_classes", "class_names", "input_size", "mean", "std", "state_dict")
+
+
+class ModelFileError(RuntimeError):
+    """A model file cannot be used; the message names the file and the reason."""
+
+
+def build_model(arch: str, num_classes: int, aux_loss: bool = False) -> torch.nn.Module:
+    """A randomly initialised torchvision segmentation network with ``num_classes`` outputs.
+
+    ``aux_loss`` adds the FCN auxiliary head (not available for LR-ASPP).
+    """
+    if arch not in ARCHITECTURES:
+        raise ValueError("unknown architecture %r (known: %s)" % (arch, ", ".join(ARCHITECTURES)))
+    if num_classes < 2:
+        raise ValueError("num_classes must be >= 2, got %r" % num_classes)
+    kwargs = {"weights": None, "weights_backbone": None, "num_classes": int(num_classes)}
+    if arch.startswith("lraspp"):
+        if aux_loss:
+            raise ValueError("%s has no auxiliary head" % arch)
+    else:
+        kwargs["aux_loss"] = bool(aux_loss)
+    return ARCHITECTURES[arch](**kwargs)
+
+
+def init_from_checkpoint(model: torch.nn.Module, path: str) -> tuple[int, int]:
+    """Copy the matching tensors of a local checkpoint into ``model``.
+
+    Accepts a plain state_dict, one of our model files (``state_dict`` key), or a training
+    checkpoint (``model`` key). A backbone-only file (keys without ``backbone.``) is matched under
+    ``backbone.``. Returns ``(copied, total)`` tensor counts; raises ``ModelFileError`` when
+    nothing matches (the wrong file).
+    """
+    data = _torch_load(path)
+    if isinstance(data, dict) and "state_dict" in data:
+        data = data["state_dict"]
+    elif isinstance(data, dict) and "model" in data and isinstance(data["model"], dict):
+        data = data["model"]
+    if not isinstance(data, dict):
+        raise ModelFileError("%s: not a state_dict" % path)
+    own = model.state_dict()
+    copied = {}
+    for key, value in data.items():
+        for name in (key, "backbone." + key, key.replace("module.", "", 1)):
+            if name in own and isinstance(value, torch.Tensor) and own[name].shape == value.shape:
+                copied[name] = value
+                break
+    if not copied:
+        raise ModelFileError("%s: no tensor matches the network (%d tensors in file)" % (path, len(data)))
+    model.load_state_dict(copied, strict=False)
+    return len(copied), len(own)
+
+
+def _torch_load(path: str):
+    if not os.path.isfile(path):
+        raise ModelFileError("%s: no such file" % path)
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # corrupt zip, pickle with code, truncated file ...
+        raise ModelFileError("%s: cannot load (corrupt or not a torch file): %s" % (path, exc)) from exc
+
+
+def save_model_file(
+    path: str,
+    model: torch.nn.Module,
+    arch: str,
+    class_names: list[str],
+    input_size: tuple[int, int],
+    mean=IMAGENET_MEAN,
+    std=IMAGENET_STD,
+    info: dict | None = None,
+) -> None:
+    """Write a model file (weights without the auxiliary head, as float32)."""
+    model = getattr(model, "module", model)  # unwrap DistributedDataParallel
+    state = {k: v.detach().cpu().float() for k, v in model.state_dict().items() if not k.startswith("aux_classifier")}
+    data = {
+        "format": FORMAT,
+        "arch": arch,
+        "num_classes": len(class_names),
+        "class_names": list(class_names),
+        "input_size": [int(input_size[0]), int(input_size[1])],
+        "mean": [float(m) for m in mean],
+        "std": [float(s) for s in std],
+        "state_dict": state,
+        "info": dict(info or {}),
+    }
+    tmp = path + ".tmp"
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    torch.save(data, tmp)
+    os.replace(tmp, path)
+
+
+def load_model_file(path: str, class_names: list[str] | None = None) -> tuple[torch.nn.Module, dict]:
+    """Load a model file into a network in eval mode; returns ``(model, metadata)``.
+
+    ``class_names`` (names by id, from semantic_classes.yaml) makes a model with another class
+    count or other class names an error: the labels would mean something else.
+    """
+    data = _torch_load(path)
+    if not isinstance(data, dict):
+        raise ModelFileError("%s: not a swipebot_segmentation model file (got %s)" % (path, type(data).__name__))
+    missing = [k for k in _REQUIRED_KEYS if k not in data]
+    if missing:
+        raise ModelFileError("%s: not a swipebot_segmentation model file (missing %s)" % (path, ", ".join(missing)))
+    if data["format"] != FORMAT:
+        raise ModelFileError("%s: format %r, expected %r" % (path, data["format"], FORMAT))
+    if data["arch"] not in ARCHITECTURES:
+        raise ModelFileError("%s: unknown architecture %r" % (path, data["arch"]))
+    num_classes = int(data["num_classes"])
+    if class_names is not None:
+        if num_classes != len(class_names):
+            raise ModelFileError(
+                "%s: the model has %d classes but semantic_classes.yaml has %d (%s): retrain or pass the classes "
+                "file it was trained with" % (path, num_classes, len(class_names), ", ".join(class_names))
+            )
+        if list(data["class_names"]) != list(class_names):
+            raise ModelFileError(
+                "%s: the model's classes %s differ from semantic_classes.yaml's %s"
+                % (path, list(data["class_names"]), list(class_names))
+            )
+    model = build_model(data["arch"], num_classes)
+    try:
+        model.load_state_dict(data["state_dict"], strict=True)
+    except RuntimeError as exc:
+        raise ModelFileError("%s: weights do not fit %s: %s" % (path, data["arch"], str(exc)[:500])) from exc
+    model.eval()
+    meta = {k: v for k, v in data.items() if k != "state_dict"}
+    return model, meta
+
+
+def class_names_by_id(classes) -> list[str]:
+    """Names indexed by class id (``""`` for ids the file leaves unused), length ``num_classes``."""
+    names = [""] * classes.num_classes
+    for c in classes:
+        names[c.id] = c.name
+    return names
