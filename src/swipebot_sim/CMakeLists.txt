@@ -3,4 +3,10 @@ project(swipebot_sim)
 
 find_package(catkin REQUIRED COMPONENTS geometry_msgs nav_msgs rosgraph_msgs rospy sensor_msgs std_msgs std_srvs swipebot_msgs tf2_ros)
 
+# The ROS-free core and the ROS ring: Python package swipebot_sim (src/swipebot_sim).
+catkin_python_setup()
+
 catkin_package(CATKIN_DEPENDS geometry_msgs nav_msgs rosgraph_msgs rospy sensor_msgs std_msgs std_srvs swipebot_msgs tf2_ros)
+
+install(DIRECTORY scenarios urdf
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
