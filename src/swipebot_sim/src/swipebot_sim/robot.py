@@ -22,8 +22,6 @@ from .paths import data_path
 from .scenario import Pose2D
 
 URDF_PATH = data_path("urdf", "swipebot.urdf")
-    os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "urdf", "swipebot.urdf")
-)
 WHEEL_JOINTS = ("left_wheel_joint", "right_wheel_joint")
 
 
