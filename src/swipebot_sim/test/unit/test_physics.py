@@ -1,0 +1,61 @@
+"""Pushing: a light box slides along, a loaded box stalls the motors at their current limit."""
+
+import pytest
+
+from swipebot_sim.scenario import ObjectSpec, Pose2D, Scenario
+from swipebot_sim.world import World
+
+
+def push_world(mass):
+    box = ObjectSpec("box", "box", (0.5, 0.6, 0.45), mass, Pose2D(1.0, 0.0, 0.0), 0.5)
+    return World(Scenario("push", Pose2D(0.0, 0.0, 0.0), Pose2D(3.0, 0.0, 0.0), (box,)))
+
+
+def drive(world, seconds, v=0.15):
+    steps = int(seconds * world.params.physics_rate_hz)
+    for _ in range(steps):
+        world.set_cmd_vel(v, 0.0)
+        world.step()
+
+
+@pytest.mark.parametrize("mass", [2.0, 5.0])
+def test_light_box_is_pushed_along(mass):
+    with push_world(mass) as world:
+        drive(world, 8.0)  # 1.2 m of travel; contact after about 0.5 m
+        box = world.objects_ground_truth()[0]
+        robot = world.robot_pose()
+        assert box.centroid[0] > 1.5, "the box moved from x=1.0 to %.3f" % box.centroid[0]
+        assert robot.x > 1.0
+        assert abs(box.centroid[0] - robot.x - 0.5) < 0.05  # still in contact, in front of the robot
+        left, right, limit = world.wheel_currents()
+        assert 0.2 < left < 0.8 * limit and 0.2 < right < 0.8 * limit
+        contacts = world.pop_contacts()
+        assert [c.name for c in contacts] == ["box"] and contacts[0].normal_force > 0
+
+
+@pytest.mark.parametrize("mass", [60.0, 90.0])
+def test_loaded_box_stalls_and_current_reaches_limit(mass):
+    with push_world(mass) as world:
+        drive(world, 5.0)
+        x_before = world.robot_pose().x
+        drive(world, 2.0)
+        box = world.objects_ground_truth()[0]
+        assert abs(box.centroid[0] - 1.0) < 0.01, "the box should not move, it is at %.3f" % box.centroid[0]
+        assert world.robot_pose().x - x_before < 0.005
+        left, right, limit = world.wheel_currents()
+        assert left >= 0.99 * limit and right >= 0.99 * limit
+        # the motors stall (traction exceeds the torque limit's force): the wheels do not spin in place
+        _, _, velocities, _ = world.joint_states()
+        assert all(abs(w) * world.params.robot.wheel_radius < 0.01 for w in velocities)
+
+
+def test_watchdog_stops_the_robot():
+    with push_world(5.0) as world:
+        world.robot.params.cmd_vel_timeout = 0.5
+        drive(world, 1.0, v=0.3)
+        assert world.odometry()[1][0] > 0.25
+        world.step(int(1.0 * world.params.physics_rate_hz))  # no command for 1 s: stopped after 0.5 s + ramp
+        assert abs(world.odometry()[1][0]) < 1e-3
+        x = world.robot_pose().x
+        world.step(int(0.5 * world.params.physics_rate_hz))
+        assert abs(world.robot_pose().x - x) < 1e-3
