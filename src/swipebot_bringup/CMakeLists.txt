@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(swipebot_bringup)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs rospy swipebot_msgs)
+find_package(catkin REQUIRED)
 
-catkin_package(CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs rospy swipebot_msgs)
+catkin_python_setup()
+catkin_package()
+
+catkin_install_python(PROGRAMS scripts/bringup scripts/evaluate
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+

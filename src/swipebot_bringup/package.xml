@@ -3,24 +3,36 @@
 <package format="3">
   <name>swipebot_bringup</name>
   <version>0.1.0</version>
-  <description>Bringup of the SwipeBot stack: the rosrun bringup script, parameter files, rviz configuration and the batch evaluation CLI.</description>
+  <description>Bringup of the SwipeBot stack: the rosrun bringup script, parameter files, rviz configuration, launch files and the batch evaluation CLI.</description>
   <maintainer email="swipebot@example.org">SwipeBot developers</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend condition="$ROS_PYTHON_VERSION == 3">python3-setuptools</buildtool_depend>
-  <depend>rospy</depend>
-  <depend>actionlib</depend>
-  <depend>move_base_msgs</depend>
-  <depend>geometry_msgs</depend>
-  <depend>nav_msgs</depend>
-  <depend>swipebot_msgs</depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-tqdm</exec_depend>
+
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>swipebot_costmap_layers</exec_depend>
+  <exec_depend>swipebot_msgs</exec_depend>
+  <exec_depend>swipebot_planner</exec_depend>
+  <exec_depend>swipebot_segmentation</exec_depend>
+  <exec_depend>swipebot_sim</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
 
   <test_depend>rostest</test_depend>
-  <test_depend>rosunit</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -1,0 +1,1 @@
+"""SwipeBot bringup: process supervision, run recording and evaluation."""

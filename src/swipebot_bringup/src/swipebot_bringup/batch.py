@@ -1,0 +1,110 @@
+"""``evaluate``: batch runs of bringup, one process (and one loopback master) per run.
+
+For each scenario of the suite, each seed, each perception mode and each planner
+(SwipeBot, plus the lethal baseline with --baseline lethal) it runs
+``bringup --out DIR/runs/<run>`` headless on a free port, reads the run.json it
+writes, and writes DIR/runs.csv, DIR/runs.json, DIR/summary.md and DIR/summary.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import json
+import os
+import subprocess
+import sys
+
+from swipebot_bringup import evaluation as ev
+
+SUITES = {
+    "paper": ["paper_1", "paper_2"],
+    "shipped": ["paper_1", "paper_2", "heavy_box", "vase_block", "impassable"],
+}
+EXPECTED_FAILURES = {"impassable"}
+
+
+def runs_for(args) -> list[dict]:
+    runs = []
+    planners = ["none"] + (["lethal"] if args.baseline == "lethal" else [])
+    for seed in range(args.first_seed, args.first_seed + args.seeds):
+        scenarios = ["random:%d" % seed] if args.suite == "random" else SUITES[args.suite]
+        for scenario in scenarios:
+            for perception in args.perception:
+                for baseline in planners:
+                    name = "%s-%s-s%d%s" % (
+                        scenario.replace(":", "_"),
+                        perception,
+                        seed,
+                        "-lethal" if baseline == "lethal" else "",
+                    )
+                    runs.append(dict(name=name, scenario=scenario, seed=seed, perception=perception, baseline=baseline))
+    return runs
+
+
+def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
+    run_dir = os.path.join(out_dir, "runs", run["name"])
+    cmd = [
+        "rosrun", "swipebot_bringup", "bringup",
+        "--scenario", run["scenario"], "--seed", str(run["seed"]), "--perception", run["perception"],
+        "--baseline", run["baseline"], "--port", "0", "--timeout", str(timeout), "--out", run_dir,
+    ]  # fmt: skip
+    os.makedirs(run_dir, exist_ok=True)
+    with open(os.path.join(run_dir, "bringup.log"), "w") as log:
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=timeout + 300)
+    record_path = os.path.join(run_dir, "run.json")
+    if os.path.exists(record_path):
+        with open(record_path) as f:
+            record = ev.RunRecord.from_dict(json.load(f))
+    else:
+        record = ev.RunRecord(
+            run["scenario"], run["seed"], run["perception"], run["baseline"], False,
+            "bringup exited with code %d before recording (see %s/bringup.log)" % (rc, run_dir),
+            None, 0.0, 20.0, [], {}, {}, [],
+        )  # fmt: skip
+    return ev.metrics(record)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="evaluate", description=__doc__)
+    parser.add_argument("--suite", choices=["paper", "shipped", "random"], default="paper")
+    parser.add_argument("--seeds", type=int, default=5, help="seeds per scenario (random: number of corridors)")
+    parser.add_argument("--first-seed", type=int, default=0)
+    parser.add_argument("--out", required=True, help="output folder")
+    parser.add_argument("--perception", nargs="+", choices=["oracle", "cnn"], default=["oracle"])
+    parser.add_argument("--baseline", choices=["none", "lethal"], default="none", help="lethal: also run the baseline")
+    parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds per run")
+    args = parser.parse_args(argv)
+    if args.seeds < 1:
+        parser.error("--seeds must be >= 1")
+    from tqdm import tqdm
+
+    os.makedirs(args.out, exist_ok=True)
+    rows: list[ev.RunMetrics] = []
+    plan = runs_for(args)
+    with tqdm(plan, desc="evaluate", unit="run", file=sys.stdout) as bar:
+        for run in bar:
+            bar.set_postfix_str(run["name"])
+            rows.append(run_one(run, args.out, args.timeout))
+            ok = sum(r.success for r in rows)
+            bar.set_postfix_str("%s · %d/%d ok" % (run["name"], ok, len(rows)))
+    fields = [f.name for f in dataclasses.fields(ev.RunMetrics)]
+    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        for r in rows:
+            writer.writerow(dataclasses.asdict(r))
+    with open(os.path.join(args.out, "runs.json"), "w") as f:
+        json.dump([dataclasses.asdict(r) for r in rows], f, indent=1)
+    summary = ev.summarize(rows)
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    table = ev.markdown_table(summary)
+    if any(s["scenario"] in EXPECTED_FAILURES for s in summary):
+        table += "\n`impassable` has no way through: its correct outcome is a clear failure (success 0 %).\n"
+    with open(os.path.join(args.out, "summary.md"), "w") as f:
+        f.write(table)
+    print(table)
+    print("evaluate: %s/{runs.csv,runs.json,summary.md}; one trajectory PNG per run in %s/runs/" % (args.out, args.out))
+    return 0

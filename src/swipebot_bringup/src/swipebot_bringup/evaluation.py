@@ -1,0 +1,286 @@
+"""Metrics of NAMO runs, ROS-free: path length, pushes, contacts, iGibson's INS.
+
+Interactive Navigation Score (Xia et al., "Interactive Gibson Benchmark", 2020):
+    INS = alpha * path_efficiency + (1 - alpha) * effort_efficiency,  alpha = 0.5
+    path_efficiency   = success * L* / max(L, L*)
+                        L  = length of the robot's path, L* = shortest path length with
+                        every movable object removed (walls and unmovable obstacles stay)
+    effort_efficiency = success * (m_r * L) / (m_r * L + sum_i m_i * d_i)
+                        (kinematic effort: the robot's mass times its path length against the
+                        mass times displacement of every object it moved)
+A failed run scores 0 on both.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import heapq
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+PUSH_THRESHOLD_M = 0.05
+"""An object whose centroid moved further than this counts as pushed."""
+
+
+@dataclasses.dataclass
+class ObjectPose:
+    name: str
+    class_name: str
+    x: float
+    y: float
+    mass: float = 0.0
+    fragile: bool = False
+    movable: bool = True
+    footprint: list[tuple[float, float]] = dataclasses.field(default_factory=list)  # map frame
+
+
+@dataclasses.dataclass
+class Contact:
+    stamp: float
+    object_name: str
+    class_id: int
+    fragile: bool
+    force: float
+
+
+@dataclasses.dataclass
+class RunRecord:
+    scenario: str
+    seed: int
+    perception: str
+    baseline: str
+    success: bool
+    reason: str
+    time_to_goal_s: float | None
+    wall_time_s: float
+    robot_mass: float
+    trajectory: list[tuple[float, float, float, float]]  # (sim time s, x, y, yaw) in map
+    objects_start: dict[str, ObjectPose]
+    objects_end: dict[str, ObjectPose]
+    contacts: list[Contact]
+    shortest_path_m: float | None = None
+    pushes_reported: list[str] = dataclasses.field(default_factory=list)  # planner "too heavy" reports etc.
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @staticmethod
+    def from_dict(data: dict) -> RunRecord:
+        data = dict(data)
+        data["objects_start"] = {k: _pose(v) for k, v in data["objects_start"].items()}
+        data["objects_end"] = {k: _pose(v) for k, v in data["objects_end"].items()}
+        data["contacts"] = [Contact(**c) for c in data["contacts"]]
+        data["trajectory"] = [tuple(p) for p in data["trajectory"]]
+        return RunRecord(**data)
+
+
+def _pose(data: dict) -> ObjectPose:
+    data = dict(data)
+    data["footprint"] = [tuple(p) for p in data.get("footprint", [])]
+    return ObjectPose(**data)
+
+
+def path_length(trajectory: Sequence[Sequence[float]]) -> float:
+    """Length in metres of the (t, x, y, ...) polyline."""
+    if len(trajectory) < 2:
+        return 0.0
+    xy = np.asarray([(p[1], p[2]) for p in trajectory], dtype=float)
+    return float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum())
+
+
+def displacements(start: dict[str, ObjectPose], end: dict[str, ObjectPose]) -> dict[str, float]:
+    return {name: math.hypot(end[name].x - p.x, end[name].y - p.y) for name, p in start.items() if name in end}
+
+
+def pushed_objects(start: dict[str, ObjectPose], end: dict[str, ObjectPose], threshold: float = PUSH_THRESHOLD_M):
+    return sorted(name for name, d in displacements(start, end).items() if d > threshold)
+
+
+def fragile_contacts(contacts: Sequence[Contact]) -> int:
+    """Number of distinct fragile objects touched."""
+    return len({c.object_name for c in contacts if c.fragile})
+
+
+def unmovable_contacts(contacts: Sequence[Contact], objects: dict[str, ObjectPose]) -> int:
+    """Number of distinct non-movable, non-wall objects touched (fragile ones included)."""
+    return len({c.object_name for c in contacts if c.object_name in objects and not objects[c.object_name].movable})
+
+
+def interactive_navigation_score(
+    success: bool,
+    path_len: float,
+    shortest_len: float | None,
+    robot_mass: float,
+    object_efforts: Sequence[tuple[float, float]],
+    alpha: float = 0.5,
+) -> tuple[float, float, float]:
+    """(INS, path efficiency, effort efficiency); object_efforts = [(mass, displacement)]."""
+    if not success or shortest_len is None:
+        return 0.0, 0.0, 0.0
+    path_eff = shortest_len / max(path_len, shortest_len) if shortest_len > 0 else 1.0
+    robot_effort = robot_mass * path_len
+    object_effort = sum(m * d for m, d in object_efforts)
+    effort_eff = robot_effort / (robot_effort + object_effort) if robot_effort + object_effort > 0 else 1.0
+    return alpha * path_eff + (1 - alpha) * effort_eff, path_eff, effort_eff
+
+
+def shortest_path_length(
+    blocked: np.ndarray,
+    resolution: float,
+    origin: tuple[float, float],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+) -> float | None:
+    """8-connected Dijkstra length in metres on a boolean grid (row = y); None if unreachable.
+
+    ``blocked`` must already be inflated by the robot radius. Start and goal cells are
+    treated as free (the robot's own cell), so a goal inside inflation still resolves.
+    """
+    h, w = blocked.shape
+
+    def cell(p):
+        return int(math.floor((p[1] - origin[1]) / resolution)), int(math.floor((p[0] - origin[0]) / resolution))
+
+    s, g = cell(start), cell(goal)
+    for r, c in (s, g):
+        if not (0 <= r < h and 0 <= c < w):
+            return None
+    dist = np.full(blocked.shape, np.inf)
+    dist[s] = 0.0
+    heap = [(0.0, s)]
+    steps = [(dr, dc, math.hypot(dr, dc)) for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc]
+    while heap:
+        d, (r, c) = heapq.heappop(heap)
+        if (r, c) == g:
+            return d * resolution
+        if d > dist[r, c]:
+            continue
+        for dr, dc, step in steps:
+            nr, nc = r + dr, c + dc
+            if 0 <= nr < h and 0 <= nc < w and (not blocked[nr, nc] or (nr, nc) == g):
+                nd = d + step
+                if nd < dist[nr, nc]:
+                    dist[nr, nc] = nd
+                    heapq.heappush(heap, (nd, (nr, nc)))
+    return None
+
+
+def inflate(blocked: np.ndarray, radius_cells: int) -> np.ndarray:
+    """Dilate a boolean grid by a disc of the given radius (in cells)."""
+    out = blocked.copy()
+    if radius_cells <= 0:
+        return out
+    h, w = blocked.shape
+    rows, cols = np.nonzero(blocked)
+    for dr in range(-radius_cells, radius_cells + 1):
+        for dc in range(-radius_cells, radius_cells + 1):
+            if dr * dr + dc * dc > radius_cells * radius_cells:
+                continue
+            r = np.clip(rows + dr, 0, h - 1)
+            c = np.clip(cols + dc, 0, w - 1)
+            out[r, c] = True
+    return out
+
+
+@dataclasses.dataclass
+class RunMetrics:
+    scenario: str
+    seed: int
+    perception: str
+    baseline: str
+    success: bool
+    reason: str
+    time_to_goal_s: float | None
+    path_length_m: float
+    objects_pushed: int
+    pushed: str
+    fragile_contacts: int
+    unmovable_contacts: int
+    ins: float
+    path_efficiency: float
+    effort_efficiency: float
+
+
+def metrics(record: RunRecord) -> RunMetrics:
+    length = path_length(record.trajectory)
+    moved = displacements(record.objects_start, record.objects_end)
+    pushed = pushed_objects(record.objects_start, record.objects_end)
+    efforts = [(record.objects_start[n].mass, moved[n]) for n in pushed]
+    score, path_eff, effort_eff = interactive_navigation_score(
+        record.success, length, record.shortest_path_m, record.robot_mass, efforts
+    )
+    return RunMetrics(
+        scenario=record.scenario,
+        seed=record.seed,
+        perception=record.perception,
+        baseline=record.baseline,
+        success=record.success,
+        reason=record.reason,
+        time_to_goal_s=record.time_to_goal_s,
+        path_length_m=round(length, 3),
+        objects_pushed=len(pushed),
+        pushed=" ".join(pushed),
+        fragile_contacts=fragile_contacts(record.contacts),
+        unmovable_contacts=unmovable_contacts(record.contacts, record.objects_start),
+        ins=round(score, 4),
+        path_efficiency=round(path_eff, 4),
+        effort_efficiency=round(effort_eff, 4),
+    )
+
+
+def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
+    """One summary row per (scenario group, perception, baseline)."""
+    groups: dict[tuple[str, str, str], list[RunMetrics]] = {}
+    for row in rows:
+        key = (row.scenario.split(":")[0], row.perception, row.baseline)
+        groups.setdefault(key, []).append(row)
+    out = []
+    for (scenario, perception, baseline), items in sorted(groups.items()):
+        ok = [r for r in items if r.success]
+        times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
+        out.append(
+            {
+                "scenario": scenario,
+                "perception": perception,
+                "baseline": baseline,
+                "runs": len(items),
+                "success_rate": len(ok) / len(items),
+                "mean_time_to_goal_s": float(np.mean(times)) if times else None,
+                "mean_path_length_m": float(np.mean([r.path_length_m for r in ok])) if ok else None,
+                "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
+                "fragile_contacts": int(sum(r.fragile_contacts for r in items)),
+                "mean_ins": float(np.mean([r.ins for r in items])),
+            }
+        )
+    return out
+
+
+def markdown_table(summary: Sequence[dict]) -> str:
+    head = (
+        "| scenario | perception | planner | runs | success | mean time to goal (s) | mean path (m)"
+        " | pushes/run | fragile contacts | mean INS |"
+    )
+    lines = [head, "|" + "---|" * 10]
+
+    def fmt(v, spec="%.1f"):
+        return "—" if v is None else spec % v
+
+    for s in summary:
+        lines.append(
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %.2f | %d | %.3f |"
+            % (
+                s["scenario"],
+                s["perception"],
+                "lethal baseline" if s["baseline"] == "lethal" else "SwipeBot",
+                s["runs"],
+                100 * s["success_rate"],
+                fmt(s["mean_time_to_goal_s"]),
+                fmt(s["mean_path_length_m"], "%.2f"),
+                s["mean_objects_pushed"],
+                s["fragile_contacts"],
+                s["mean_ins"],
+            )
+        )
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,79 @@
+"""Pictures of runs (ROS-free, matplotlib Agg): the trajectory over the final costmap."""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+from swipebot_bringup import evaluation as ev  # noqa: E402
+
+
+def _wall_polygon(wall):
+    c, s = math.cos(wall.yaw), math.sin(wall.yaw)
+    hl, ht = 0.5 * wall.length, 0.5 * wall.thickness
+    return [(wall.x + c * u - s * v, wall.y + s * u + c * v) for u, v in ((hl, ht), (-hl, ht), (-hl, -ht), (hl, -ht))]
+
+
+def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = None) -> None:
+    """Writes a PNG: costmap (grey: free white … lethal black, unknown light blue), walls,
+    objects at start (dashed) and end (solid, pushed ones filled), the trajectory, start and goal."""
+    fig, ax = plt.subplots(figsize=(10, 5), dpi=110)
+    if costmap is not None:
+        data = costmap["data"].astype(float)
+        res = float(costmap["resolution"])
+        x0, y0 = float(costmap["origin_x"]), float(costmap["origin_y"])
+        h, w = data.shape
+        shown = data.copy()
+        shown[data < 0] = float("nan")
+        cmap = plt.get_cmap("Greys").copy()
+        cmap.set_bad("#dde8f0")
+        ax.imshow(shown, origin="lower", extent=(x0, x0 + w * res, y0, y0 + h * res), cmap=cmap, vmin=0, vmax=100)
+    for wall in scenario.all_walls():
+        ax.add_patch(Polygon(_wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
+    pushed = set(ev.pushed_objects(record.objects_start, record.objects_end))
+    colours = {"box": "#c08a3e", "trash_can": "#3c9c3c", "food_trolley": "#4682dc", "glass_vase": "#dc3cdc"}
+    for spec in scenario.objects:
+        col = colours.get(spec.kind, "#333333")
+        ax.add_patch(Polygon(spec.footprint(), closed=True, fill=False, ec=col, ls="--", lw=1.2))
+        end = record.objects_end.get(spec.name)
+        if end is not None and end.footprint:
+            ax.add_patch(
+                Polygon(end.footprint, closed=True, fill=spec.name in pushed, fc=col, ec=col, alpha=0.7, lw=1.5)
+            )
+        label = "%s (%.0f kg)" % (spec.name, spec.mass)
+        ax.annotate(label, (spec.pose.x, spec.pose.y), fontsize=6, ha="center", va="center")
+    if record.trajectory:
+        xs = [p[1] for p in record.trajectory]
+        ys = [p[2] for p in record.trajectory]
+        ax.plot(xs, ys, "-", color="#d62728", lw=1.8, label="robot (ground truth)")
+    ax.plot(scenario.robot_start.x, scenario.robot_start.y, "o", color="#2ca02c", ms=8, label="start")
+    ax.plot(scenario.goal.x, scenario.goal.y, "*", color="#ff7f0e", ms=14, label="goal")
+    m = ev.metrics(record)
+    ax.set_title(
+        "%s — %s%s: %s, path %.1f m, pushed [%s], INS %.2f"
+        % (
+            record.scenario,
+            record.perception,
+            " (lethal baseline)" if record.baseline == "lethal" else "",
+            "success" if record.success else "FAILED (%s)" % record.reason[:60],
+            m.path_length_m,
+            m.pushed,
+            m.ins,
+        ),
+        fontsize=8,
+    )
+    x0, x1, y0, y1 = scenario.extent(margin=0.5)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m] (map)")
+    ax.set_ylabel("y [m]")
+    ax.legend(loc="upper right", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

@@ -1,0 +1,62 @@
+"""bringup's options and its refusal of bad input (no master needed)."""
+
+import pytest
+
+from swipebot_bringup.launcher import Bringup, costmap_geometry, node_overrides, shortest_path
+from swipebot_bringup.options import BringupOptions, parse
+
+
+def test_defaults_validate_and_parse():
+    opts = parse(["--scenario", "paper_2", "--perception", "cnn", "--camera", "640x480", "--seed", "3"])
+    assert (opts.scenario, opts.perception, opts.camera_width, opts.camera_height, opts.seed) == (
+        "paper_2",
+        "cnn",
+        640,
+        480,
+        3,
+    )
+    assert opts.host == "localhost"  # loopback unless told otherwise
+    BringupOptions().validate()
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [["--camera", "big"], ["--timeout", "0"], ["--perception", "magic"], ["--port", "70000"]],
+)
+def test_bad_options_are_refused(argv, capsys):
+    with pytest.raises(SystemExit) as err:
+        parse(argv)
+    assert err.value.code == 2
+
+
+def test_malformed_scenario_exits_2_naming_the_key(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: bad\nrobot_start: {x: 0, y: 0}\ngoal: {x: 1, y: 0}\nobjects:\n  - {name: b, class: box}\n")
+    code = Bringup(BringupOptions(scenario=str(bad), out_dir=str(tmp_path / "out"))).run()
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "bad scenario" in err and "bad.yaml" in err and "objects[0]" in err
+
+
+def test_overrides_follow_the_scenario():
+    from swipebot_sim.scenario import load_scenario
+
+    sc = load_scenario("paper_1")
+    opts = BringupOptions(scenario="paper_1", perception="cnn", baseline="lethal")
+    over = node_overrides(opts, sc)
+    assert over["segmentation_node"]["perception"] == "network"
+    assert over["planner_node"]["allow_push"] is False
+    geo = costmap_geometry(sc)
+    x0, x1, y0, y1 = sc.extent(margin=1.0)
+    assert geo["origin_x"] == pytest.approx(x0, abs=1e-3) and geo["width_m"] == pytest.approx(x1 - x0, abs=1e-3)
+    assert over["costmap_node"] == geo
+
+
+def test_shortest_path_exists_for_paper_1():
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import load_scenario
+
+    sc = load_scenario("paper_1")
+    length = shortest_path(sc, load_semantic_classes())
+    straight = ((sc.goal.x - sc.robot_start.x) ** 2 + (sc.goal.y - sc.robot_start.y) ** 2) ** 0.5
+    assert length is not None and straight - 0.1 <= length <= straight * 1.5

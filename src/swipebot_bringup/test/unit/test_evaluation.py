@@ -1,0 +1,86 @@
+"""Run metrics: path length, pushes, contacts and the INS formula on known cases."""
+
+import numpy as np
+import pytest
+
+from swipebot_bringup import evaluation as ev
+
+
+def record(**overrides):
+    base = dict(
+        scenario="paper_1",
+        seed=0,
+        perception="oracle",
+        baseline="none",
+        success=True,
+        reason="",
+        time_to_goal_s=20.0,
+        wall_time_s=30.0,
+        robot_mass=20.0,
+        trajectory=[(0.0, 0.0, 0.0, 0.0), (1.0, 3.0, 0.0, 0.0), (2.0, 3.0, 4.0, 0.0)],
+        objects_start={
+            "box_front": ev.ObjectPose("box_front", "box", 1.0, 0.0, mass=2.0),
+            "vase": ev.ObjectPose("vase", "glass_vase", 5.0, 5.0, mass=1.0, fragile=True, movable=False),
+        },
+        objects_end={
+            "box_front": ev.ObjectPose("box_front", "box", 1.5, 0.0, mass=2.0),
+            "vase": ev.ObjectPose("vase", "glass_vase", 5.0, 5.01, mass=1.0, fragile=True, movable=False),
+        },
+        contacts=[ev.Contact(1.0, "box_front", 1, False, 10.0)],
+        shortest_path_m=5.0,
+    )
+    base.update(overrides)
+    return ev.RunRecord(**base)
+
+
+def test_path_length_and_pushes():
+    rec = record()
+    assert ev.path_length(rec.trajectory) == pytest.approx(7.0)
+    assert ev.pushed_objects(rec.objects_start, rec.objects_end) == ["box_front"]  # vase moved 1 cm only
+
+
+def test_ins_formula():
+    # L = 7, L* = 5 -> path efficiency 5/7; effort: 20*7 / (20*7 + 2*0.5)
+    m = ev.metrics(record())
+    assert m.path_efficiency == pytest.approx(5 / 7, abs=1e-4)
+    assert m.effort_efficiency == pytest.approx(140 / 141, abs=1e-4)
+    assert m.ins == pytest.approx(0.5 * 5 / 7 + 0.5 * 140 / 141, abs=1e-4)
+    assert m.objects_pushed == 1 and m.fragile_contacts == 0
+
+
+def test_failure_scores_zero_and_fragile_contacts_count():
+    contacts = [ev.Contact(1.0, "vase", 4, True, 3.0), ev.Contact(1.1, "vase", 4, True, 3.0)]
+    m = ev.metrics(record(success=False, contacts=contacts))
+    assert (m.ins, m.path_efficiency, m.effort_efficiency) == (0.0, 0.0, 0.0)
+    assert m.fragile_contacts == 1
+    assert m.unmovable_contacts == 1
+
+
+def test_record_round_trip():
+    rec = record()
+    back = ev.RunRecord.from_dict(rec.to_dict())
+    assert back == rec
+
+
+def test_shortest_path_on_grid():
+    blocked = np.zeros((20, 40), dtype=bool)
+    blocked[0:15, 20] = True  # a wall with a gap at the top rows 15..19
+    length = ev.shortest_path_length(blocked, 0.1, (0.0, 0.0), (0.05, 0.05), (3.95, 0.05))
+    assert length is not None and length == pytest.approx(5.0, abs=0.3)  # around via the gap: 2 x hypot(2.0, 1.5)
+    blocked[:, 20] = True
+    assert ev.shortest_path_length(blocked, 0.1, (0.0, 0.0), (0.05, 0.05), (3.95, 0.05)) is None
+
+
+def test_inflate_disc():
+    grid = np.zeros((11, 11), dtype=bool)
+    grid[5, 5] = True
+    out = ev.inflate(grid, 2)
+    assert out[5, 7] and out[3, 5] and not out[3, 3] and out.sum() == 13
+
+
+def test_summary_and_table():
+    rows = [ev.metrics(record()), ev.metrics(record(seed=1, success=False, reason="no path"))]
+    summary = ev.summarize(rows)
+    assert len(summary) == 1 and summary[0]["success_rate"] == 0.5
+    table = ev.markdown_table(summary)
+    assert "| paper_1 | oracle | SwipeBot | 2 | 50 % |" in table
