@@ -1,8 +1,17 @@
-# The 'swipebot' metapackage (see package.xml for why it sits at the workspace
-# root). Its only build rule is catkin's metapackage rule, which installs the
-# manifest so `rospack depends swipebot` lists the stack in an install space.
-# The workspace itself is built from src/ by tools/build.sh (catkin_make).
+# The 'swipebot' stack package (see package.xml): built with the workspace through the
+# link src/swipebot -> .. ; its only targets are the system tests in tests/, rostests
+# with the simulator in the loop (make -C build run_tests_swipebot).
 cmake_minimum_required(VERSION 3.0.2)
 project(swipebot)
+
 find_package(catkin REQUIRED)
-catkin_metapackage()
+catkin_package()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB system_tests RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/system_*.test)
+  list(SORT system_tests)
+  foreach(system_test ${system_tests})
+    add_rostest(${system_test})
+  endforeach()
+endif()

@@ -1,19 +1,21 @@
 <?xml version="1.0"?>
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <!--
-  The stack's metapackage 'swipebot'. It sits at the repository root, which is the
-  catkin *workspace* root: catkin discovers the six packages from the source space
-  src/, never from here, so this manifest hides nothing. It is
-    - the stack's release record (version, licence, the packages it consists of;
-      tests/unit/test_workspace.py keeps the list equal to src/),
-    - the package context of the cross-package system tests in tests/
-      (`rostest swipebot <file>.test`; tools/env.sh puts the root on ROS_PACKAGE_PATH).
-  Do not clone this repository inside another workspace's src/: it is a workspace.
+  The stack package 'swipebot'. It sits at the repository root, which is the catkin
+  workspace root, and joins the source space through the link src/swipebot -> ..
+  (catkin's discovery stops at this manifest, so the link cannot recurse, and the six
+  packages in src/ are found beside it: nothing is hidden; tests/unit/test_workspace.py
+  checks both). It is
+    - the stack's release record: version, licence, the packages it consists of
+      (test_workspace.py keeps the list equal to src/),
+    - the home of the cross-package system tests in tests/ (simulator in the loop),
+      registered by CMakeLists.txt with add_rostest like any package's tests.
+  Clone this repository as its own workspace, not inside another workspace's src/.
 -->
 <package format="3">
   <name>swipebot</name>
   <version>0.1.0</version>
-  <description>SwipeBot: navigation among movable obstacles for wheeled robots (metapackage).</description>
+  <description>SwipeBot: navigation among movable obstacles for wheeled robots. The stack package: it depends on every SwipeBot package and holds the system tests.</description>
   <maintainer email="swipebot@example.org">SwipeBot developers</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -25,7 +27,5 @@
   <exec_depend>swipebot_segmentation</exec_depend>
   <exec_depend>swipebot_sim</exec_depend>
 
-  <export>
-    <metapackage/>
-  </export>
+  <test_depend>rostest</test_depend>
 </package>

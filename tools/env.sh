@@ -13,11 +13,6 @@ if [ -f "$_swipebot_devel/setup.bash" ]; then
 else
   echo "swipebot: no devel space yet; run 'make build'" >&2
 fi
-# The root package 'swipebot' (the stack metapackage, home of tests/).
-case ":${ROS_PACKAGE_PATH:-}:" in
-  *":$_swipebot_root:"*) ;;
-  *) export ROS_PACKAGE_PATH="${ROS_PACKAGE_PATH:+$ROS_PACKAGE_PATH:}$_swipebot_root" ;;
-esac
 if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
   export ROS_HOSTNAME=localhost
 fi

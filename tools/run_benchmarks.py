@@ -56,7 +56,9 @@ def main(argv=None):
         print("=== %s: %s (%.0f s)" % (name, "ok" if rc == 0 else "FAILED rc=%d" % rc, time.time() - start), flush=True)
         if rc != 0:
             failed.append(name)
-    print("\n%d benchmarks run, %d failed%s" % (len(benches), len(failed), (": " + ", ".join(failed)) if failed else ""))
+    print(
+        "\n%d benchmarks run, %d failed%s" % (len(benches), len(failed), (": " + ", ".join(failed)) if failed else "")
+    )
     return 1 if failed or not benches else 0
 
 

@@ -4,9 +4,10 @@
 Stages (each writes JUnit XML under <build>/test_results/, which is then read):
   lint     clang-format --dry-run, ruff, catkin_lint          (--lint)
   catkin   every gtest and rostest registered in a package's CMakeLists.txt
-           (make tests && make run_tests)
+           (make tests, then make run_tests_<package> for each package)
   pytest   every package's ROS-free unit tests (src/*/test/unit) and tests/unit
-  system   the cross-package rostests in tests/*.test (simulator in the loop)
+  system   the stack package's rostests, tests/system_*.test (simulator in the loop;
+           make run_tests_swipebot)
 
 Exit status: 0 when at least one test ran and none failed, 1 otherwise.
 Run from the environment of tools/env.sh (the Makefile does this).
@@ -122,18 +123,9 @@ def stage_pytest(args, results, logs):
 
 
 def stage_system(args, results, logs):
-    for test_file in sorted(glob.glob(os.path.join(ROOT, "tests", "*.test"))):
-        name = os.path.splitext(os.path.basename(test_file))[0]
-        log = os.path.join(logs, "system-%s.log" % name)
-        out_dir = os.path.join(results, "swipebot")
-        xml_name = "rostest-tests_%s.xml" % name
-        cmd = ["rostest", "--results-base-dir", results, "--results-filename", xml_name, test_file]
-        rc, secs = run(cmd, log, timeout=900)
-        if not os.path.exists(os.path.join(out_dir, xml_name)):
-            write_result(
-                os.path.join(out_dir, xml_name), "system", name, "no result (rc %d):\n%s" % (rc, tail(log)), secs
-            )
-        print("  system %-26s rc=%d (%.1f s)" % (name, rc, secs))
+    log = os.path.join(logs, "system.log")
+    rc, secs = run(["make", "-C", args.build_dir, "run_tests_swipebot"], log)
+    print("  system tests (tests/system_*.test)  done (%.1f s)" % secs)
 
 
 def collect(results):
