@@ -1,6 +1,75 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(swipebot_planner)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp swipebot_msgs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
 
-catkin_package(CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp swipebot_msgs tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS
+  actionlib
+  geometry_msgs
+  move_base_msgs
+  nav_msgs
+  roscpp
+  swipebot_msgs
+  tf2
+  tf2_geometry_msgs
+  tf2_ros
+  visualization_msgs
+)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp swipebot_msgs tf2 tf2_geometry_msgs tf2_ros
+                 visualization_msgs
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: search grid, A*, path tools, pure pursuit, push supervisor (Eigen only; it includes no ROS
+# header even though the directory list above is shared with the ROS ring).
+add_library(${PROJECT_NAME}_core
+  src/astar_planner.cpp
+  src/path_tools.cpp
+  src/pure_pursuit.cpp
+  src/push_supervisor.cpp
+  src/search_grid.cpp
+)
+target_compile_options(${PROJECT_NAME}_core PRIVATE -O3)
+
+# ROS ring (conversions, parameters, the node class) and the node.
+add_library(${PROJECT_NAME}_ros src/planner_ros.cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(planner_node src/planner_node.cpp)
+target_link_libraries(planner_node ${PROJECT_NAME}_ros)
+
+# Benchmark (make bench): A* on .npy factor grids, replan, controller cycle. Lands in lib/swipebot_planner/.
+add_executable(bench_planner bench/bench_planner.cpp)
+target_link_libraries(bench_planner ${PROJECT_NAME}_core)
+target_compile_options(bench_planner PRIVATE -O3)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS bench_planner planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test_astar test/unit/test_astar.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_astar ${PROJECT_NAME}_core)
+  catkin_add_gtest(${PROJECT_NAME}_test_controller test/unit/test_controller.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_controller ${PROJECT_NAME}_core)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/planner_node.test)
+endif()

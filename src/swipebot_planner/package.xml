@@ -18,7 +18,6 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>swipebot_msgs</depend>
-  <depend>ompl</depend>
   <depend>eigen</depend>
 
   <test_depend>rostest</test_depend>

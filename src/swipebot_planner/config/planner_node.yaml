@@ -1,0 +1,62 @@
+# planner_node parameters (private namespace ~). Every key is documented here once; the core structs
+# (NodeParams, SearchGridParams, AStarParams, PurePursuitParams, SupervisorParams) hold the same defaults
+# and validate() them: the node refuses to start with the reason when a value is invalid.
+
+# --- node (NodeParams) ---
+global_frame: map               # planning frame: costmap, goal, path, markers
+robot_frame: base_link          # robot pose = tf global_frame -> robot_frame
+control_rate: 20.0              # Hz, control loop (pursuit, supervisor, cmd_vel)
+replan_period: 1.0              # s between replans while following/approaching (pushing replans every cycle;
+                                #   a costmap that cuts the current path triggers an immediate replan)
+state_rate: 2.0                 # Hz, /planner/state heartbeat (also published on every mode change)
+marker_rate: 10.0               # Hz, /planner/markers
+costmap_timeout: 1.0            # s without /costmap/combined -> zero cmd_vel until it is back
+odom_timeout: 1.0               # s without /odom -> zero cmd_vel
+currents_timeout: 1.0           # s without /wheel_currents -> zero cmd_vel
+goal_timeout: 300.0             # s per goal before it aborts with "timed out" (0 = never)
+failure_patience: 1.0           # s a plan may keep failing (costmap catching up) before the goal aborts with the
+                                #   failure's text ("goal in an obstacle", "no path", ...); "goal off the map" aborts at once
+collision_check_distance: 0.6   # m of path ahead checked for lethal/unknown cells (the pushed object excepted)
+shortcut_max_segment: 2.0       # m, longest straight segment of the cost-safe shortcutting (0 = unbounded)
+
+# --- search grid (SearchGridParams) ---
+cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale
+nominal_speed: 0.3              # m/s: a push cost of t s is charged as t * nominal_speed metres, once per object entered
+robot_radius: 0.25              # m: a movable object's zone = footprint dilated by this (robot centre there = contact)
+footprint_margin: 0.1           # m: lethal cells farther than this from a movable footprint (walls) stay lethal in its zone
+allow_unknown: false            # plan through unknown (-1) cells at the highest non-lethal cost
+
+# --- A* (AStarParams) ---
+planner_timeout: 0.5            # s of wall time per plan (the search gives up with "planner timed out")
+start_escape_radius: 0.35       # m: a start in an inscribed/lethal cell searches from the nearest free cell this close
+goal_escape_radius: 0.2         # m: a goal in an inscribed (not lethal) cell moves to the nearest free cell this close
+
+# --- pure pursuit (PurePursuitParams) ---
+max_linear_speed: 0.5           # m/s
+max_angular_speed: 1.0          # rad/s
+max_linear_accel: 0.6           # m/s^2
+max_angular_accel: 2.5          # rad/s^2
+max_lateral_accel: 0.6          # m/s^2: curvature-limited speed v <= sqrt(a / |curvature|)
+lookahead_min: 0.3              # m
+lookahead_max: 1.0              # m
+lookahead_time: 1.0             # s: lookahead = clamp(lookahead_time * |v|, lookahead_min, lookahead_max)
+rotate_in_place_angle: 0.8      # rad: heading error to the lookahead point above this turns on the spot
+rotate_gain: 2.0                # 1/s: angular speed = gain * heading error when turning on the spot
+goal_tolerance: 0.2             # m, position tolerance of the goal
+yaw_tolerance: 0.2              # rad, only with use_goal_yaw
+use_goal_yaw: false             # also turn to the goal's yaw
+approach_decel: 0.4             # m/s^2: slow approach v <= sqrt(2 * approach_decel * distance to goal)
+min_approach_speed: 0.05        # m/s, floor of the approach speed
+push_speed: 0.12                # m/s while pushing (robot or lookahead point in the pushed object's zone)
+
+# --- push supervisor (SupervisorParams) ---
+push_start_distance: 0.3        # m along the path before the object's zone where approaching becomes pushing
+current_ratio: 0.9              # stall: filtered max(left, right) current > current_ratio * limit ...
+current_hold_time: 0.5          # s ... for longer than this
+current_filter_tau: 0.1         # s, first-order low-pass time constant of the current
+default_current_limit: 8.0      # A, used when /wheel_currents reports no positive limit
+progress_timeout: 4.0           # s: pushing without moving progress_distance in this time is a stall too
+progress_distance: 0.05         # m
+back_off_distance: 0.4          # m reversed after an aborted push, then replan
+back_off_speed: 0.15            # m/s while backing off
+back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached

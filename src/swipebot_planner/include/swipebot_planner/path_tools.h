@@ -1,0 +1,48 @@
+// ROS-free helpers on world-frame paths over a SearchGrid: cost evaluation, cost-safe shortcutting, the first
+// object zone along a path, and the look-ahead collision check.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swipebot_planner/search_grid.h"
+
+namespace swipebot_planner
+{
+using Path = std::vector<Eigen::Vector2d>;  // waypoints, m, map frame
+
+/** Cell centres of an A* result, in the map frame. */
+Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells);
+
+/**
+ * Cost (m) of a polyline: the integral of the step factor along it, sampled every quarter cell, plus each
+ * zone's charge when the line enters it. Infinite when it crosses a blocked cell or leaves the grid.
+ */
+double pathCost(const SearchGrid& grid, const Path& path);
+
+/**
+ * Greedy shortcutting: from each kept waypoint, the farthest later waypoint reachable by a straight
+ * segment whose cost (pathCost) is no higher than the sub-path it replaces. Never raises pathCost, never
+ * crosses a blocked cell. max_segment (m) bounds a shortcut's length (0 = unbounded).
+ */
+Path shortcutPath(const SearchGrid& grid, const Path& path, double max_segment = 0.0);
+
+/** Where the path first enters an object zone it did not start in. */
+struct ZoneEntry
+{
+  uint32_t object_id = 0;  // 0 = the path enters no zone
+  double distance = 0.0;   // m along the path from its first point to the zone
+};
+ZoneEntry firstZoneEntry(const SearchGrid& grid, const Path& path);
+
+/**
+ * Look-ahead collision check: true when, within `distance` metres along the path from point index `from`,
+ * a lethal or unknown cell of the raw costmap lies on the path, ignoring cells of pushed_object's zone.
+ */
+bool blockedAhead(const SearchGrid& grid, const Path& path, size_t from, double distance, uint32_t pushed_object);
+
+/** Index of the path point nearest to p, searched from `hint` on for at most `window` metres. */
+size_t nearestIndex(const Path& path, const Eigen::Vector2d& p, size_t hint, double window);
+
+}  // namespace swipebot_planner

@@ -1,0 +1,135 @@
+// ROS ring of the planner: message <-> core conversions, parameter loading and the PlannerRos node class
+// (move_base action server, control loop, state/markers/feedback publishing).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <swipebot_msgs/NavigationState.h>
+#include <swipebot_msgs/SemanticObjectArray.h>
+#include <swipebot_msgs/WheelCurrents.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/path_tools.h"
+#include "swipebot_planner/pure_pursuit.h"
+#include "swipebot_planner/push_supervisor.h"
+#include "swipebot_planner/search_grid.h"
+
+namespace swipebot_planner
+{
+/** The node's own parameters (config/planner_node.yaml documents every key). */
+struct NodeParams
+{
+  std::string global_frame = "map";
+  std::string robot_frame = "base_link";
+  double control_rate = 20.0;             // Hz
+  double replan_period = 1.0;             // s between replans while following (pushing replans every cycle)
+  double state_rate = 2.0;                // Hz, /planner/state heartbeat (also published on every change)
+  double marker_rate = 10.0;              // Hz
+  double costmap_timeout = 1.0;           // s without /costmap/combined -> stop
+  double odom_timeout = 1.0;              // s without /odom -> stop
+  double currents_timeout = 1.0;          // s without /wheel_currents -> stop
+  double goal_timeout = 300.0;            // s per goal, 0 = none ("timed out")
+  double failure_patience = 1.0;          // s a plan may keep failing (costmap catching up) before the goal aborts
+  double collision_check_distance = 0.6;  // m of path ahead checked for lethal cells
+  double shortcut_max_segment = 2.0;      // m, longest straight segment of path post-processing
+  std::string validate() const;
+};
+
+/** All parameters of planner_node, grouped as the core structs. */
+struct PlannerConfig
+{
+  NodeParams node;
+  SearchGridParams grid;
+  AStarParams astar;
+  PurePursuitParams pursuit;
+  SupervisorParams supervisor;
+  std::string validate() const;
+};
+
+/** Load ~parameters into a config (defaults for missing keys). */
+PlannerConfig loadConfig(const ros::NodeHandle& pnh);
+
+/** OccupancyGrid (costmap_2d publisher scale) -> CostGrid; false (with reason) when malformed or rotated. */
+bool fromMsg(const nav_msgs::OccupancyGrid& msg, CostGrid* grid, std::string* reason);
+MovableObject fromMsg(const swipebot_msgs::SemanticObject& msg);
+nav_msgs::Path toMsg(const Path& path, const std::string& frame, const ros::Time& stamp);
+
+class PlannerRos
+{
+public:
+  PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const PlannerConfig& config);
+
+private:
+  using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+  void costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void objectsCallback(const swipebot_msgs::SemanticObjectArray::ConstPtr& msg);
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void currentsCallback(const swipebot_msgs::WheelCurrents::ConstPtr& msg);
+  void simpleGoalCallback(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void goalCallback();
+  void preemptCallback();
+  void controlCallback(const ros::TimerEvent& event);
+
+  void rebuildGrid();
+  bool lookupPose(Pose2D* pose);
+  /** Plan from the robot to the goal; false when the plan failed (status in last_status_). */
+  bool replan(const Pose2D& pose, const ros::Time& now);
+  void finish(bool success, const std::string& text);
+  void stopRobot();
+  void publishCommand(const Velocity2D& cmd);
+  void publishState(const ros::Time& now, bool force);
+  void publishMarkers(const ros::Time& now, const Eigen::Vector2d& lookahead, bool has_lookahead);
+  std::string staleInputs(const ros::Time& now) const;
+
+  PlannerConfig config_;
+  ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber costmap_sub_, objects_sub_, odom_sub_, currents_sub_, simple_goal_sub_;
+  ros::Publisher cmd_pub_, plan_pub_, state_pub_, marker_pub_, feedback_pub_, action_goal_pub_;
+  std::unique_ptr<ActionServer> server_;
+  ros::Timer timer_;
+
+  AStarPlanner planner_;
+  PurePursuit pursuit_;
+  PushSupervisor supervisor_;
+
+  std::optional<CostGrid> costs_;
+  std::vector<swipebot_msgs::SemanticObject> objects_;
+  std::map<uint32_t, MovableObject> heavy_;  // found too heavy by us, blocked until the costmap agrees
+  SearchGrid grid_;
+  bool grid_dirty_ = false;
+  bool have_grid_ = false;
+
+  ros::Time last_costmap_, last_odom_, last_currents_;
+  nav_msgs::Odometry odom_;
+  swipebot_msgs::WheelCurrents currents_;
+
+  bool has_goal_ = false;
+  geometry_msgs::PoseStamped goal_;
+  ros::Time goal_start_, last_plan_time_, last_plan_success_, last_control_, last_state_pub_, last_markers_;
+  Path path_;
+  bool force_replan_ = false;
+  PlanStatus last_status_ = PlanStatus::kSuccess;
+  std::string last_failure_;
+  Decision decision_;
+  uint8_t published_mode_ = 255;
+  Mode idle_mode_ = Mode::kIdle;  // shown while there is no goal: idle, or how the last goal ended
+  bool moving_ = false;
+};
+
+}  // namespace swipebot_planner

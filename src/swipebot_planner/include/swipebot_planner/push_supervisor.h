@@ -1,0 +1,107 @@
+// ROS-free push supervisor: a pure state machine driven by (observation, now). It decides the navigation
+// mode, watches the filtered wheel current and the progress while pushing, and aborts a stalled push.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace swipebot_planner
+{
+/** Values equal swipebot_msgs/NavigationState MODE_* (the ROS ring copies them). */
+enum class Mode : uint8_t
+{
+  kIdle = 0,
+  kFollowing = 1,
+  kApproaching = 2,
+  kPushing = 3,
+  kBackingOff = 4,
+  kReplanning = 5,
+  kSucceeded = 6,
+  kFailed = 7,
+};
+const char* modeName(Mode mode);
+
+struct SupervisorParams
+{
+  double push_start_distance = 0.3;    // m along the path before an object's zone where pushing begins
+  double current_ratio = 0.9;          // stall when the filtered current exceeds ratio * limit ...
+  double current_hold_time = 0.5;      // s ... for longer than this
+  double current_filter_tau = 0.1;     // s, first-order low-pass on max(left, right)
+  double default_current_limit = 8.0;  // A, used when the message's limit is not positive
+  double progress_timeout = 4.0;       // s: pushing without moving progress_distance in this time stalls too
+  double progress_distance = 0.05;     // m
+  double back_off_distance = 0.4;      // m reversed after an aborted push
+  double back_off_speed = 0.15;        // m/s
+  double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
+  std::string validate() const;
+};
+
+/** What the node observed this cycle. */
+struct Observation
+{
+  double now = 0.0;  // s (ROS time, sim time in simulation)
+  bool has_goal = false;
+  bool goal_reached = false;
+  bool has_path = false;
+  bool plan_failed = false;         // the latest plan failed (the node keeps the reason)
+  uint32_t path_object = 0;         // object whose zone the path enters next (or the robot is in), 0 = none
+  double distance_to_object = 0.0;  // m along the path to that zone, 0 when inside
+  bool currents_valid = false;
+  double current = 0.0;                  // A, max(left, right)
+  double current_limit = 0.0;            // A, the driver's limit from the message
+  Eigen::Vector2d position{ 0.0, 0.0 };  // m, map frame
+};
+
+struct Decision
+{
+  Mode mode = Mode::kIdle;
+  uint32_t pushed_object = 0;  // object approached or pushed, 0 = none
+  bool pushing = false;        // apply the push speed
+  bool reverse = false;        // drive straight back at back_off_speed
+  bool stop = false;           // command zero velocity
+  bool replan_now = false;
+  bool report_too_heavy = false;  // this cycle: report heavy_object as too heavy
+  uint32_t heavy_object = 0;
+  std::string reason;  // why the push was aborted, e.g. "current 9.8 A > 7.2 A for 0.6 s"
+};
+
+class PushSupervisor
+{
+public:
+  explicit PushSupervisor(const SupervisorParams& params = SupervisorParams());
+  /** Forget everything (new goal). */
+  void reset();
+  Decision update(const Observation& obs);
+  Mode mode() const
+  {
+    return mode_;
+  }
+  double filteredCurrent() const
+  {
+    return filtered_current_;
+  }
+  const SupervisorParams& params() const
+  {
+    return params_;
+  }
+
+private:
+  Decision abortPush(const Observation& obs, const std::string& reason);
+  Decision classify(const Observation& obs);
+
+  SupervisorParams params_;
+  Mode mode_ = Mode::kIdle;
+  double last_now_ = -1.0;
+  double filtered_current_ = 0.0;
+  uint32_t pushed_object_ = 0;
+  double over_since_ = -1.0;
+  double over_peak_ = 0.0;
+  Eigen::Vector2d progress_position_{ 0.0, 0.0 };
+  double progress_time_ = 0.0;
+  Eigen::Vector2d back_off_start_{ 0.0, 0.0 };
+  double back_off_time_ = 0.0;
+};
+
+}  // namespace swipebot_planner

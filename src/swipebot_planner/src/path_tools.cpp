@@ -1,0 +1,220 @@
+#include "swipebot_planner/path_tools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swipebot_planner
+{
+namespace
+{
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/** Calls fn(point, ds) at the midpoints of sub-steps of at most `step` metres along a -> b; stops on false. */
+template <typename Fn>
+bool sampleSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double step, Fn fn)
+{
+  const double len = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+  const double ds = len / n;
+  for (int i = 0; i < n; ++i)
+  {
+    if (!fn(a + (b - a) * ((i + 0.5) / n), ds))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** Cost of one segment; zone is the zone the line is in at a (updated to the zone at b). */
+double segmentCost(const SearchGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, uint16_t* zone)
+{
+  double cost = 0.0;
+  const bool ok = sampleSegment(a, b, grid.resolution * 0.25,
+                                [&](const Eigen::Vector2d& p, double ds)
+                                {
+                                  Cell c;
+                                  if (!grid.worldToCell(p, &c))
+                                  {
+                                    return false;
+                                  }
+                                  const float f = grid.factorAt(c);
+                                  if (!(f < kBlocked))
+                                  {
+                                    return false;
+                                  }
+                                  const uint16_t z = grid.zoneAt(c);
+                                  if (z != 0 && z != *zone)
+                                  {
+                                    cost += grid.zone_charge[z] * grid.resolution;
+                                  }
+                                  *zone = z;
+                                  cost += ds * f;
+                                  return true;
+                                });
+  return ok ? cost : kInf;
+}
+
+uint16_t zoneAtPoint(const SearchGrid& grid, const Eigen::Vector2d& p)
+{
+  Cell c;
+  return grid.worldToCell(p, &c) ? grid.zoneAt(c) : 0;
+}
+}  // namespace
+
+Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells)
+{
+  Path path;
+  path.reserve(cells.size());
+  for (const Cell& c : cells)
+  {
+    path.push_back(grid.cellCenter(c));
+  }
+  return path;
+}
+
+double pathCost(const SearchGrid& grid, const Path& path)
+{
+  if (path.empty())
+  {
+    return 0.0;
+  }
+  uint16_t zone = zoneAtPoint(grid, path.front());
+  double cost = 0.0;
+  for (size_t i = 1; i < path.size(); ++i)
+  {
+    cost += segmentCost(grid, path[i - 1], path[i], &zone);
+    if (!(cost < kInf))
+    {
+      return kInf;
+    }
+  }
+  return cost;
+}
+
+Path shortcutPath(const SearchGrid& grid, const Path& path, double max_segment)
+{
+  if (path.size() < 3)
+  {
+    return path;
+  }
+  // cumulative[i]: cost from path[0] to path[i] along the original path.
+  std::vector<double> cumulative(path.size(), 0.0);
+  uint16_t zone = zoneAtPoint(grid, path.front());
+  for (size_t i = 1; i < path.size(); ++i)
+  {
+    cumulative[i] = cumulative[i - 1] + segmentCost(grid, path[i - 1], path[i], &zone);
+  }
+  Path out{ path.front() };
+  size_t i = 0;
+  while (i + 1 < path.size())
+  {
+    size_t best = i + 1;
+    for (size_t j = i + 2; j < path.size(); ++j)
+    {
+      if (max_segment > 0.0 && (path[j] - path[i]).norm() > max_segment)
+      {
+        break;
+      }
+      uint16_t z = zoneAtPoint(grid, path[i]);
+      const double direct = segmentCost(grid, path[i], path[j], &z);
+      // The shortcut must not change the zone state at its end either (its later charges stay the same).
+      if (direct <= cumulative[j] - cumulative[i] + 1e-9 && z == zoneAtPoint(grid, path[j]))
+      {
+        best = j;
+      }
+      else if (!(direct < kInf))
+      {
+        break;
+      }
+    }
+    out.push_back(path[best]);
+    i = best;
+  }
+  return out;
+}
+
+ZoneEntry firstZoneEntry(const SearchGrid& grid, const Path& path)
+{
+  ZoneEntry entry;
+  if (path.empty())
+  {
+    return entry;
+  }
+  const uint16_t start_zone = zoneAtPoint(grid, path.front());
+  double travelled = 0.0;
+  for (size_t i = 1; i < path.size() && entry.object_id == 0; ++i)
+  {
+    sampleSegment(path[i - 1], path[i], grid.resolution * 0.5,
+                  [&](const Eigen::Vector2d& p, double ds)
+                  {
+                    travelled += ds;
+                    const uint16_t z = zoneAtPoint(grid, p);
+                    if (z != 0 && z != start_zone)
+                    {
+                      entry.object_id = grid.zone_object[z];
+                      entry.distance = travelled;
+                      return false;
+                    }
+                    return true;
+                  });
+  }
+  return entry;
+}
+
+bool blockedAhead(const SearchGrid& grid, const Path& path, size_t from, double distance, uint32_t pushed_object)
+{
+  if (grid.raw_cost.empty())
+  {
+    return false;
+  }
+  double travelled = 0.0;
+  bool blocked = false;
+  for (size_t i = from + 1; i < path.size() && travelled < distance && !blocked; ++i)
+  {
+    sampleSegment(path[i - 1], path[i], grid.resolution * 0.5,
+                  [&](const Eigen::Vector2d& p, double ds)
+                  {
+                    travelled += ds;
+                    Cell c;
+                    if (travelled > distance || !grid.worldToCell(p, &c))
+                    {
+                      return false;
+                    }
+                    const uint8_t raw = grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x];
+                    const uint32_t object = grid.zone_object[grid.zoneAt(c)];
+                    if (raw >= kCostLethal && !(object != 0 && object == pushed_object))
+                    {
+                      blocked = true;
+                      return false;
+                    }
+                    return true;
+                  });
+  }
+  return blocked;
+}
+
+size_t nearestIndex(const Path& path, const Eigen::Vector2d& p, size_t hint, double window)
+{
+  if (path.empty())
+  {
+    return 0;
+  }
+  size_t best = std::min(hint, path.size() - 1);
+  double best_d = (path[best] - p).squaredNorm();
+  double travelled = 0.0;
+  for (size_t i = best + 1; i < path.size() && travelled <= window; ++i)
+  {
+    travelled += (path[i] - path[i - 1]).norm();
+    const double d = (path[i] - p).squaredNorm();
+    if (d < best_d)
+    {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace swipebot_planner

@@ -1,0 +1,681 @@
+#include "swipebot_planner/planner_ros.h"
+
+#include <cmath>
+
+#include <geometry_msgs/Twist.h>
+#include <move_base_msgs/MoveBaseActionGoal.h>
+#include <swipebot_msgs/ObjectFeedback.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+namespace swipebot_planner
+{
+std::string NodeParams::validate() const
+{
+  if (global_frame.empty() || robot_frame.empty())
+  {
+    return "global_frame and robot_frame must not be empty";
+  }
+  if (!(control_rate > 0.0) || !(state_rate > 0.0) || !(marker_rate > 0.0))
+  {
+    return "control_rate, state_rate and marker_rate must be > 0";
+  }
+  if (!(replan_period > 0.0))
+  {
+    return "replan_period must be > 0";
+  }
+  if (!(costmap_timeout > 0.0) || !(odom_timeout > 0.0) || !(currents_timeout > 0.0))
+  {
+    return "costmap_timeout, odom_timeout and currents_timeout must be > 0";
+  }
+  if (!(goal_timeout >= 0.0) || !(failure_patience >= 0.0))
+  {
+    return "goal_timeout and failure_patience must be >= 0";
+  }
+  if (!(collision_check_distance >= 0.0) || !(shortcut_max_segment >= 0.0))
+  {
+    return "collision_check_distance and shortcut_max_segment must be >= 0";
+  }
+  return "";
+}
+
+std::string PlannerConfig::validate() const
+{
+  for (const std::string& reason :
+       { node.validate(), grid.validate(), astar.validate(), pursuit.validate(), supervisor.validate() })
+  {
+    if (!reason.empty())
+    {
+      return reason;
+    }
+  }
+  return "";
+}
+
+PlannerConfig loadConfig(const ros::NodeHandle& pnh)
+{
+  PlannerConfig c;
+  const auto get = [&pnh](const std::string& name, auto& field) { pnh.param(name, field, field); };
+  NodeParams& n = c.node;
+  get("global_frame", n.global_frame);
+  get("robot_frame", n.robot_frame);
+  get("control_rate", n.control_rate);
+  get("replan_period", n.replan_period);
+  get("state_rate", n.state_rate);
+  get("marker_rate", n.marker_rate);
+  get("costmap_timeout", n.costmap_timeout);
+  get("odom_timeout", n.odom_timeout);
+  get("currents_timeout", n.currents_timeout);
+  get("goal_timeout", n.goal_timeout);
+  get("failure_patience", n.failure_patience);
+  get("collision_check_distance", n.collision_check_distance);
+  get("shortcut_max_segment", n.shortcut_max_segment);
+  SearchGridParams& g = c.grid;
+  get("cost_weight", g.cost_weight);
+  get("nominal_speed", g.nominal_speed);
+  get("robot_radius", g.robot_radius);
+  get("footprint_margin", g.footprint_margin);
+  get("allow_unknown", g.allow_unknown);
+  AStarParams& a = c.astar;
+  get("planner_timeout", a.timeout);
+  get("start_escape_radius", a.start_escape_radius);
+  get("goal_escape_radius", a.goal_escape_radius);
+  PurePursuitParams& p = c.pursuit;
+  get("max_linear_speed", p.max_linear_speed);
+  get("max_angular_speed", p.max_angular_speed);
+  get("max_linear_accel", p.max_linear_accel);
+  get("max_angular_accel", p.max_angular_accel);
+  get("max_lateral_accel", p.max_lateral_accel);
+  get("lookahead_min", p.lookahead_min);
+  get("lookahead_max", p.lookahead_max);
+  get("lookahead_time", p.lookahead_time);
+  get("rotate_in_place_angle", p.rotate_in_place_angle);
+  get("rotate_gain", p.rotate_gain);
+  get("goal_tolerance", p.goal_tolerance);
+  get("yaw_tolerance", p.yaw_tolerance);
+  get("use_goal_yaw", p.use_goal_yaw);
+  get("approach_decel", p.approach_decel);
+  get("min_approach_speed", p.min_approach_speed);
+  get("push_speed", p.push_speed);
+  SupervisorParams& s = c.supervisor;
+  get("push_start_distance", s.push_start_distance);
+  get("current_ratio", s.current_ratio);
+  get("current_hold_time", s.current_hold_time);
+  get("current_filter_tau", s.current_filter_tau);
+  get("default_current_limit", s.default_current_limit);
+  get("progress_timeout", s.progress_timeout);
+  get("progress_distance", s.progress_distance);
+  get("back_off_distance", s.back_off_distance);
+  get("back_off_speed", s.back_off_speed);
+  get("back_off_timeout", s.back_off_timeout);
+  return c;
+}
+
+bool fromMsg(const nav_msgs::OccupancyGrid& msg, CostGrid* grid, std::string* reason)
+{
+  const auto& info = msg.info;
+  if (info.width == 0 || info.height == 0 || !(info.resolution > 0.0f))
+  {
+    *reason = "empty grid or non-positive resolution";
+    return false;
+  }
+  if (msg.data.size() != static_cast<size_t>(info.width) * info.height)
+  {
+    *reason = "data size " + std::to_string(msg.data.size()) + " != width * height";
+    return false;
+  }
+  if (std::abs(tf2::getYaw(info.origin.orientation)) > 1e-3)
+  {
+    *reason = "rotated grid origins are not supported";
+    return false;
+  }
+  grid->width = static_cast<int>(info.width);
+  grid->height = static_cast<int>(info.height);
+  grid->resolution = info.resolution;
+  grid->origin_x = info.origin.position.x;
+  grid->origin_y = info.origin.position.y;
+  grid->cost.resize(msg.data.size());
+  for (size_t i = 0; i < msg.data.size(); ++i)
+  {
+    grid->cost[i] = costFromOccupancy(msg.data[i]);
+  }
+  return true;
+}
+
+MovableObject fromMsg(const swipebot_msgs::SemanticObject& msg)
+{
+  MovableObject o;
+  o.id = msg.id;
+  o.push_cost = msg.push_cost;
+  for (const auto& p : msg.footprint.points)
+  {
+    o.footprint.emplace_back(p.x, p.y);
+  }
+  if (o.footprint.empty())
+  {
+    o.footprint.emplace_back(msg.centroid.x, msg.centroid.y);
+  }
+  return o;
+}
+
+nav_msgs::Path toMsg(const Path& path, const std::string& frame, const ros::Time& stamp)
+{
+  nav_msgs::Path msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  for (size_t i = 0; i < path.size(); ++i)
+  {
+    geometry_msgs::PoseStamped pose;
+    pose.header = msg.header;
+    pose.pose.position.x = path[i].x();
+    pose.pose.position.y = path[i].y();
+    const Eigen::Vector2d d =
+        i + 1 < path.size() ? path[i + 1] - path[i] : (i > 0 ? path[i] - path[i - 1] : Eigen::Vector2d(1, 0));
+    tf2::Quaternion q;
+    q.setRPY(0.0, 0.0, std::atan2(d.y(), d.x()));
+    pose.pose.orientation = tf2::toMsg(q);
+    msg.poses.push_back(pose);
+  }
+  return msg;
+}
+
+PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const PlannerConfig& config)
+  : config_(config),
+    nh_(nh),
+    tf_listener_(tf_buffer_),
+    planner_(config.astar),
+    pursuit_(config.pursuit),
+    supervisor_(config.supervisor)
+{
+  (void)pnh;
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
+  state_pub_ = nh_.advertise<swipebot_msgs::NavigationState>("planner/state", 5, true);
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("planner/markers", 1);
+  feedback_pub_ = nh_.advertise<swipebot_msgs::ObjectFeedback>("costmap/object_feedback", 10);
+  action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  costmap_sub_ = nh_.subscribe("costmap/combined", 1, &PlannerRos::costmapCallback, this);
+  objects_sub_ = nh_.subscribe("costmap/objects", 1, &PlannerRos::objectsCallback, this);
+  odom_sub_ = nh_.subscribe("odom", 5, &PlannerRos::odomCallback, this);
+  currents_sub_ = nh_.subscribe("wheel_currents", 5, &PlannerRos::currentsCallback, this);
+  simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &PlannerRos::simpleGoalCallback, this);
+  server_ = std::make_unique<ActionServer>(nh_, "move_base", false);
+  server_->registerGoalCallback([this] { goalCallback(); });
+  server_->registerPreemptCallback([this] { preemptCallback(); });
+  server_->start();
+  timer_ = nh_.createTimer(ros::Duration(1.0 / config_.node.control_rate), &PlannerRos::controlCallback, this);
+  publishState(ros::Time::now(), true);
+}
+
+void PlannerRos::costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+{
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != config_.node.global_frame)
+  {
+    ROS_WARN_THROTTLE(5.0, "planner: ignoring costmap in frame '%s' (expected '%s')", msg->header.frame_id.c_str(),
+                      config_.node.global_frame.c_str());
+    return;
+  }
+  CostGrid grid;
+  std::string reason;
+  if (!fromMsg(*msg, &grid, &reason))
+  {
+    ROS_ERROR_THROTTLE(5.0, "planner: bad costmap: %s", reason.c_str());
+    return;
+  }
+  costs_ = std::move(grid);
+  last_costmap_ = ros::Time::now();
+  grid_dirty_ = true;
+}
+
+void PlannerRos::objectsCallback(const swipebot_msgs::SemanticObjectArray::ConstPtr& msg)
+{
+  objects_ = msg->objects;
+  // The costmap now knows an object we found too heavy: stop blocking it ourselves.
+  for (const auto& o : objects_)
+  {
+    if (o.state != swipebot_msgs::SemanticObject::STATE_MOVABLE)
+    {
+      heavy_.erase(o.id);
+    }
+  }
+  grid_dirty_ = true;
+}
+
+void PlannerRos::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  odom_ = *msg;
+  last_odom_ = ros::Time::now();
+}
+
+void PlannerRos::currentsCallback(const swipebot_msgs::WheelCurrents::ConstPtr& msg)
+{
+  currents_ = *msg;
+  last_currents_ = ros::Time::now();
+}
+
+void PlannerRos::simpleGoalCallback(const geometry_msgs::PoseStamped::ConstPtr& msg)
+{
+  // As move_base does: a simple goal becomes an action goal of our own server.
+  move_base_msgs::MoveBaseActionGoal action_goal;
+  action_goal.header.stamp = ros::Time::now();
+  action_goal.goal.target_pose = *msg;
+  action_goal_pub_.publish(action_goal);
+}
+
+void PlannerRos::goalCallback()
+{
+  const auto goal = server_->acceptNewGoal();
+  geometry_msgs::PoseStamped target = goal->target_pose;
+  if (target.header.frame_id.empty())
+  {
+    target.header.frame_id = config_.node.global_frame;
+  }
+  if (target.header.frame_id != config_.node.global_frame)
+  {
+    try
+    {
+      target = tf_buffer_.transform(target, config_.node.global_frame, ros::Duration(0.2));
+    }
+    catch (const tf2::TransformException& e)
+    {
+      has_goal_ = true;
+      finish(false, std::string("goal frame: ") + e.what());
+      return;
+    }
+  }
+  goal_ = target;
+  has_goal_ = true;
+  decision_ = Decision();
+  decision_.mode = Mode::kReplanning;
+  goal_start_ = ros::Time::now();
+  last_plan_success_ = goal_start_;
+  path_.clear();
+  pursuit_.reset();
+  supervisor_.reset();
+  planner_.invalidate();
+  force_replan_ = true;
+  last_failure_.clear();
+  ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
+           goal_.header.frame_id.c_str());
+}
+
+void PlannerRos::preemptCallback()
+{
+  if (server_->isActive())
+  {
+    server_->setPreempted(move_base_msgs::MoveBaseResult(), "preempted");
+  }
+  has_goal_ = false;
+  idle_mode_ = Mode::kIdle;
+  path_.clear();
+  stopRobot();
+  publishState(ros::Time::now(), true);
+}
+
+void PlannerRos::finish(bool success, const std::string& text)
+{
+  if (server_->isActive())
+  {
+    if (success)
+    {
+      server_->setSucceeded(move_base_msgs::MoveBaseResult(), text);
+    }
+    else
+    {
+      server_->setAborted(move_base_msgs::MoveBaseResult(), text);
+    }
+  }
+  idle_mode_ = success ? Mode::kSucceeded : Mode::kFailed;
+  if (!success)
+  {
+    last_failure_ = text;
+    ROS_WARN("planner: goal aborted: %s", text.c_str());
+  }
+  else
+  {
+    ROS_INFO("planner: goal reached");
+  }
+  has_goal_ = false;
+  path_.clear();
+  stopRobot();
+}
+
+void PlannerRos::stopRobot()
+{
+  pursuit_.reset();
+  publishCommand(Velocity2D());
+}
+
+void PlannerRos::publishCommand(const Velocity2D& cmd)
+{
+  geometry_msgs::Twist twist;
+  twist.linear.x = cmd.linear;
+  twist.angular.z = cmd.angular;
+  cmd_pub_.publish(twist);
+  moving_ = cmd.linear != 0.0 || cmd.angular != 0.0;
+}
+
+std::string PlannerRos::staleInputs(const ros::Time& now) const
+{
+  std::string stale;
+  const auto check = [&](const ros::Time& last, double timeout, const char* name)
+  {
+    if (last.isZero() || (now - last).toSec() > timeout)
+    {
+      stale += stale.empty() ? name : std::string(", ") + name;
+    }
+  };
+  check(last_costmap_, config_.node.costmap_timeout, "/costmap/combined");
+  check(last_odom_, config_.node.odom_timeout, "/odom");
+  check(last_currents_, config_.node.currents_timeout, "/wheel_currents");
+  return stale;
+}
+
+void PlannerRos::rebuildGrid()
+{
+  std::vector<MovableObject> movable, blocked;
+  for (const auto& o : objects_)
+  {
+    if (o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0)
+    {
+      movable.push_back(fromMsg(o));
+    }
+    else if (o.state != swipebot_msgs::SemanticObject::STATE_MOVABLE)
+    {
+      blocked.push_back(fromMsg(o));
+    }
+  }
+  for (const auto& [id, o] : heavy_)
+  {
+    blocked.push_back(o);
+  }
+  grid_ = buildSearchGrid(*costs_, movable, blocked, config_.grid);
+  have_grid_ = true;
+  grid_dirty_ = false;
+  // Replan at once when the new costs cut the path we follow.
+  if (!path_.empty() && !std::isfinite(pathCost(grid_, path_)))
+  {
+    force_replan_ = true;
+  }
+}
+
+bool PlannerRos::lookupPose(Pose2D* pose)
+{
+  try
+  {
+    const auto tf = tf_buffer_.lookupTransform(config_.node.global_frame, config_.node.robot_frame, ros::Time(0));
+    pose->x = tf.transform.translation.x;
+    pose->y = tf.transform.translation.y;
+    pose->yaw = tf2::getYaw(tf.transform.rotation);
+    return true;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ROS_WARN_THROTTLE(2.0, "planner: no pose %s -> %s: %s", config_.node.global_frame.c_str(),
+                      config_.node.robot_frame.c_str(), e.what());
+    return false;
+  }
+}
+
+bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
+{
+  last_plan_time_ = now;
+  force_replan_ = false;
+  const Eigen::Vector2d start(pose.x, pose.y), goal(goal_.pose.position.x, goal_.pose.position.y);
+  const PlanResult result = planner_.plan(grid_, start, goal, [] { return !ros::ok(); });
+  last_status_ = result.status;
+  if (result.status != PlanStatus::kSuccess)
+  {
+    return false;
+  }
+  last_plan_success_ = now;
+  Path raw = cellsToPath(grid_, result.cells);
+  if (result.start_escaped)
+  {
+    raw.insert(raw.begin(), start);
+  }
+  else if (!raw.empty())
+  {
+    raw.front() = start;  // from the robot itself, not its cell centre
+  }
+  if (!result.goal_escaped && !raw.empty())
+  {
+    raw.back() = goal;
+  }
+  path_ = shortcutPath(grid_, raw, config_.node.shortcut_max_segment);
+  if (!std::isfinite(pathCost(grid_, path_)))
+  {
+    path_ = raw;  // the exact start/goal points made a shortcut segment leave free space
+  }
+  pursuit_.setPath(path_);
+  plan_pub_.publish(toMsg(path_, config_.node.global_frame, now));
+  return true;
+}
+
+void PlannerRos::controlCallback(const ros::TimerEvent&)
+{
+  const ros::Time now = ros::Time::now();
+  const double dt = last_control_.isZero() ? 1.0 / config_.node.control_rate : (now - last_control_).toSec();
+  last_control_ = now;
+  if (!has_goal_)
+  {
+    if (moving_)
+    {
+      stopRobot();
+    }
+    publishState(now, false);
+    return;
+  }
+  if (config_.node.goal_timeout > 0.0 && (now - goal_start_).toSec() > config_.node.goal_timeout)
+  {
+    finish(false, "timed out");
+    publishState(now, true);
+    return;
+  }
+  const std::string stale = staleInputs(now);
+  Pose2D pose;
+  if (!stale.empty() || !costs_ || !lookupPose(&pose))
+  {
+    ROS_WARN_THROTTLE(2.0, "planner: stopped, stale or missing input: %s", stale.empty() ? "tf pose" : stale.c_str());
+    stopRobot();
+    publishState(now, false);
+    return;
+  }
+  if (grid_dirty_ || !have_grid_)
+  {
+    rebuildGrid();
+  }
+  const Eigen::Vector2d robot(pose.x, pose.y);
+  const bool due = path_.empty() || force_replan_ || decision_.replan_now ||
+                   (now - last_plan_time_).toSec() >= config_.node.replan_period;
+  bool plan_failed = false;
+  if (due && decision_.mode != Mode::kBackingOff)
+  {
+    if (!replan(pose, now))
+    {
+      path_.clear();
+      pursuit_.reset();
+      const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
+      plan_failed = immediate || (now - last_plan_success_).toSec() >= config_.node.failure_patience;
+      if (plan_failed)
+      {
+        last_failure_ = toString(last_status_);
+      }
+    }
+  }
+
+  Observation obs;
+  obs.now = now.toSec();
+  obs.has_goal = true;
+  obs.has_path = !path_.empty();
+  obs.plan_failed = plan_failed;
+  obs.position = robot;
+  obs.goal_reached = (robot - Eigen::Vector2d(goal_.pose.position.x, goal_.pose.position.y)).norm() <=
+                         config_.pursuit.goal_tolerance &&
+                     (!config_.pursuit.use_goal_yaw ||
+                      std::abs(std::remainder(tf2::getYaw(goal_.pose.orientation) - pose.yaw, 2.0 * M_PI)) <=
+                          config_.pursuit.yaw_tolerance);
+  const size_t nearest = nearestIndex(path_, robot, 0, 1e9);
+  if (obs.has_path)
+  {
+    const uint32_t here = grid_.objectAt(robot);
+    const Path ahead(path_.begin() + nearest, path_.end());
+    if (here != 0)
+    {
+      obs.path_object = here;
+      obs.distance_to_object = 0.0;
+    }
+    else
+    {
+      const ZoneEntry entry = firstZoneEntry(grid_, ahead);
+      obs.path_object = entry.object_id;
+      obs.distance_to_object = entry.distance;
+    }
+  }
+  obs.currents_valid = true;
+  obs.current = std::max(std::abs(currents_.left), std::abs(currents_.right));
+  obs.current_limit = currents_.limit;
+  decision_ = supervisor_.update(obs);
+
+  if (decision_.report_too_heavy)
+  {
+    swipebot_msgs::ObjectFeedback feedback;
+    feedback.header.stamp = now;
+    feedback.header.frame_id = config_.node.global_frame;
+    feedback.object_id = decision_.heavy_object;
+    feedback.state = swipebot_msgs::SemanticObject::STATE_TOO_HEAVY;
+    feedback.reason = decision_.reason;
+    feedback_pub_.publish(feedback);
+    for (const auto& o : objects_)
+    {
+      if (o.id == decision_.heavy_object)
+      {
+        heavy_[o.id] = fromMsg(o);
+      }
+    }
+    grid_dirty_ = true;
+    path_.clear();
+    planner_.invalidate();
+    last_failure_ = "object " + std::to_string(decision_.heavy_object) + " too heavy: " + decision_.reason;
+    ROS_WARN("planner: %s", last_failure_.c_str());
+  }
+
+  if (decision_.mode == Mode::kSucceeded)
+  {
+    finish(true, "goal reached");
+    publishState(now, true);
+    return;
+  }
+  if (decision_.mode == Mode::kFailed)
+  {
+    finish(false, last_failure_.empty() ? "no path" : last_failure_);
+    publishState(now, true);
+    return;
+  }
+
+  Velocity2D cmd;
+  bool has_lookahead = false;
+  Eigen::Vector2d lookahead = robot;
+  if (decision_.reverse)
+  {
+    cmd.linear = -config_.supervisor.back_off_speed;
+  }
+  else if (!decision_.stop && !path_.empty())
+  {
+    if (blockedAhead(grid_, path_, nearest, config_.node.collision_check_distance, decision_.pushed_object))
+    {
+      ROS_WARN_THROTTLE(1.0, "planner: obstacle ahead on the path, stopping and replanning");
+      force_replan_ = true;
+      pursuit_.reset();
+    }
+    else
+    {
+      const uint32_t pushed = decision_.pushed_object;
+      const auto in_zone = [this, pushed](const Eigen::Vector2d& p)
+      { return pushed != 0 && grid_.objectAt(p) == pushed; };
+      const double limit = decision_.pushing ? config_.pursuit.push_speed : config_.pursuit.max_linear_speed;
+      const PursuitCommand pc = pursuit_.compute(pose, dt, in_zone, limit, tf2::getYaw(goal_.pose.orientation));
+      cmd = pc.cmd;
+      lookahead = pc.lookahead;
+      has_lookahead = true;
+    }
+  }
+  publishCommand(cmd);
+  publishMarkers(now, lookahead, has_lookahead);
+  publishState(now, false);
+}
+
+void PlannerRos::publishState(const ros::Time& now, bool force)
+{
+  const auto value = static_cast<uint8_t>(has_goal_ ? decision_.mode : idle_mode_);
+  const bool heartbeat = (now - last_state_pub_).toSec() >= 1.0 / config_.node.state_rate;
+  if (!force && value == published_mode_ && !heartbeat)
+  {
+    return;
+  }
+  swipebot_msgs::NavigationState msg;
+  msg.header.stamp = now;
+  msg.header.frame_id = config_.node.global_frame;
+  msg.mode = value;
+  msg.mode_name = modeName(static_cast<Mode>(value));
+  msg.has_goal = has_goal_;
+  msg.goal = goal_;
+  msg.pushed_object_id = has_goal_ && decision_.pushed_object != 0 ? static_cast<int32_t>(decision_.pushed_object) : -1;
+  msg.last_failure = last_failure_;
+  state_pub_.publish(msg);
+  published_mode_ = value;
+  last_state_pub_ = now;
+}
+
+void PlannerRos::publishMarkers(const ros::Time& now, const Eigen::Vector2d& lookahead, bool has_lookahead)
+{
+  if ((now - last_markers_).toSec() < 1.0 / config_.node.marker_rate)
+  {
+    return;
+  }
+  last_markers_ = now;
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker point;
+  point.header.frame_id = config_.node.global_frame;
+  point.header.stamp = now;
+  point.ns = "lookahead";
+  point.id = 0;
+  point.type = visualization_msgs::Marker::SPHERE;
+  point.action = has_lookahead ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;
+  point.pose.position.x = lookahead.x();
+  point.pose.position.y = lookahead.y();
+  point.pose.orientation.w = 1.0;
+  point.scale.x = point.scale.y = point.scale.z = 0.12;
+  point.color.g = 1.0;
+  point.color.a = 1.0;
+  array.markers.push_back(point);
+  visualization_msgs::Marker object = point;
+  object.ns = "pushed_object";
+  object.type = visualization_msgs::Marker::LINE_STRIP;
+  object.action = visualization_msgs::Marker::DELETE;
+  object.pose.position.x = object.pose.position.y = 0.0;
+  object.scale.x = 0.05;
+  object.color.r = 1.0;
+  object.color.g = 0.5;
+  for (const auto& o : objects_)
+  {
+    if (decision_.pushed_object != 0 && o.id == decision_.pushed_object && !o.footprint.points.empty())
+    {
+      object.action = visualization_msgs::Marker::ADD;
+      for (const auto& p : o.footprint.points)
+      {
+        geometry_msgs::Point q;
+        q.x = p.x;
+        q.y = p.y;
+        q.z = 0.05;
+        object.points.push_back(q);
+      }
+      object.points.push_back(object.points.front());
+    }
+  }
+  array.markers.push_back(object);
+  marker_pub_.publish(array);
+}
+
+}  // namespace swipebot_planner

@@ -1,0 +1,205 @@
+#include "swipebot_planner/push_supervisor.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace swipebot_planner
+{
+const char* modeName(Mode mode)
+{
+  switch (mode)
+  {
+    case Mode::kIdle:
+      return "idle";
+    case Mode::kFollowing:
+      return "following";
+    case Mode::kApproaching:
+      return "approaching";
+    case Mode::kPushing:
+      return "pushing";
+    case Mode::kBackingOff:
+      return "backing_off";
+    case Mode::kReplanning:
+      return "replanning";
+    case Mode::kSucceeded:
+      return "succeeded";
+    case Mode::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+std::string SupervisorParams::validate() const
+{
+  if (!(push_start_distance >= 0.0))
+  {
+    return "push_start_distance must be >= 0";
+  }
+  if (!(current_ratio > 0.0) || !(current_hold_time >= 0.0) || !(current_filter_tau >= 0.0))
+  {
+    return "current_ratio must be > 0, current_hold_time and current_filter_tau >= 0";
+  }
+  if (!(default_current_limit > 0.0))
+  {
+    return "default_current_limit must be > 0";
+  }
+  if (!(progress_timeout > 0.0) || !(progress_distance >= 0.0))
+  {
+    return "progress_timeout must be > 0, progress_distance >= 0";
+  }
+  if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
+  {
+    return "back_off_distance must be >= 0, back_off_speed and back_off_timeout > 0";
+  }
+  return "";
+}
+
+PushSupervisor::PushSupervisor(const SupervisorParams& params) : params_(params)
+{
+}
+
+void PushSupervisor::reset()
+{
+  mode_ = Mode::kIdle;
+  last_now_ = -1.0;
+  filtered_current_ = 0.0;
+  pushed_object_ = 0;
+  over_since_ = -1.0;
+}
+
+Decision PushSupervisor::abortPush(const Observation& obs, const std::string& reason)
+{
+  Decision d;
+  d.mode = mode_ = Mode::kBackingOff;
+  d.report_too_heavy = true;
+  d.heavy_object = pushed_object_;
+  d.pushed_object = pushed_object_;
+  d.reason = reason;
+  d.reverse = true;
+  back_off_start_ = obs.position;
+  back_off_time_ = obs.now;
+  over_since_ = -1.0;
+  return d;
+}
+
+Decision PushSupervisor::classify(const Observation& obs)
+{
+  Decision d;
+  if (!obs.has_path || obs.path_object == 0)
+  {
+    d.mode = mode_ = obs.has_path ? Mode::kFollowing : Mode::kReplanning;
+    d.stop = !obs.has_path;
+    pushed_object_ = 0;
+    return d;
+  }
+  d.pushed_object = obs.path_object;
+  if (obs.distance_to_object > params_.push_start_distance)
+  {
+    d.mode = mode_ = Mode::kApproaching;
+    pushed_object_ = obs.path_object;
+    return d;
+  }
+  if (mode_ != Mode::kPushing || pushed_object_ != obs.path_object)
+  {
+    progress_position_ = obs.position;
+    progress_time_ = obs.now;
+    over_since_ = -1.0;
+    over_peak_ = 0.0;
+  }
+  pushed_object_ = obs.path_object;
+  d.mode = mode_ = Mode::kPushing;
+  d.pushing = true;
+  d.replan_now = true;  // replan every cycle while pushing: take a free path as soon as it opens
+  return d;
+}
+
+Decision PushSupervisor::update(const Observation& obs)
+{
+  const double dt = last_now_ < 0.0 ? 0.0 : std::max(0.0, obs.now - last_now_);
+  last_now_ = obs.now;
+  if (obs.currents_valid)
+  {
+    const double alpha = params_.current_filter_tau > 0.0 ? dt / (params_.current_filter_tau + dt) : 1.0;
+    filtered_current_ =
+        mode_ == Mode::kIdle && dt == 0.0 ? obs.current : filtered_current_ + alpha * (obs.current - filtered_current_);
+  }
+  Decision d;
+  if (!obs.has_goal)
+  {
+    reset();
+    last_now_ = obs.now;
+    d.mode = mode_;
+    d.stop = true;
+    return d;
+  }
+  if (obs.goal_reached)
+  {
+    d.mode = mode_ = Mode::kSucceeded;
+    d.stop = true;
+    return d;
+  }
+  if (mode_ == Mode::kBackingOff)
+  {
+    const bool done = (obs.position - back_off_start_).norm() >= params_.back_off_distance ||
+                      obs.now - back_off_time_ >= params_.back_off_timeout;
+    if (!done)
+    {
+      d.mode = mode_;
+      d.reverse = true;
+      d.pushed_object = pushed_object_;
+      return d;
+    }
+    d.mode = mode_ = Mode::kReplanning;
+    d.stop = true;
+    d.replan_now = true;
+    pushed_object_ = 0;
+    return d;
+  }
+  if (obs.plan_failed)
+  {
+    d.mode = mode_ = Mode::kFailed;
+    d.stop = true;
+    return d;
+  }
+  if (mode_ == Mode::kPushing && obs.has_path && obs.path_object == pushed_object_ &&
+      obs.distance_to_object <= params_.push_start_distance)
+  {
+    const double limit = obs.current_limit > 0.0 ? obs.current_limit : params_.default_current_limit;
+    const double threshold = params_.current_ratio * limit;
+    if (obs.currents_valid && filtered_current_ > threshold)
+    {
+      if (over_since_ < 0.0)
+      {
+        over_since_ = obs.now;
+        over_peak_ = 0.0;
+      }
+      over_peak_ = std::max(over_peak_, filtered_current_);
+      if (obs.now - over_since_ >= params_.current_hold_time)
+      {
+        char reason[128];
+        std::snprintf(reason, sizeof(reason), "current %.1f A > %.1f A for %.1f s", over_peak_, threshold,
+                      obs.now - over_since_);
+        return abortPush(obs, reason);
+      }
+    }
+    else
+    {
+      over_since_ = -1.0;
+    }
+    if ((obs.position - progress_position_).norm() >= params_.progress_distance)
+    {
+      progress_position_ = obs.position;
+      progress_time_ = obs.now;
+    }
+    else if (obs.now - progress_time_ >= params_.progress_timeout)
+    {
+      char reason[128];
+      std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while pushing",
+                    params_.progress_distance, obs.now - progress_time_);
+      return abortPush(obs, reason);
+    }
+  }
+  return classify(obs);
+}
+
+}  // namespace swipebot_planner

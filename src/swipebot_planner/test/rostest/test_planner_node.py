@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""rostest: planner_node serves move_base on a static grid, plans, drives, and aborts with a reason."""
+
+import threading
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
+
+from swipebot_msgs.msg import NavigationState, SemanticObjectArray, WheelCurrents
+
+RESOLUTION = 0.05
+SIZE = 100  # cells: 5 m x 5 m, origin (0, 0)
+
+
+def make_grid():
+    grid = OccupancyGrid()
+    grid.header.frame_id = "map"
+    grid.info.resolution = RESOLUTION
+    grid.info.width = SIZE
+    grid.info.height = SIZE
+    grid.info.origin.orientation.w = 1.0
+    data = [0] * (SIZE * SIZE)
+    for y in range(SIZE):
+        for x in range(SIZE):
+            wx, wy = (x + 0.5) * RESOLUTION, (y + 0.5) * RESOLUTION
+            if 3.5 <= wx <= 4.0 and 3.5 <= wy <= 4.0:
+                data[y * SIZE + x] = 100  # lethal block
+            elif 3.25 <= wx <= 4.25 and 3.25 <= wy <= 4.25:
+                data[y * SIZE + x] = 99  # inscribed ring
+    grid.data = data
+    return grid
+
+
+class TestPlannerNode(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_planner_node")
+        cls.lock = threading.Lock()
+        cls.plans = []
+        cls.cmds = []
+        cls.states = []
+        cls.grid = make_grid()
+        cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
+        cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
+        cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
+        cls.currents_pub = rospy.Publisher("/wheel_currents", WheelCurrents, queue_size=1)
+        cls.simple_goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        rospy.Subscriber("/plan", Path, cls.on_plan)
+        rospy.Subscriber("/cmd_vel", Twist, cls.on_cmd)
+        rospy.Subscriber("/planner/state", NavigationState, cls.on_state)
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.stamp = rospy.Time.now()
+        t.header.frame_id = "map"
+        t.child_frame_id = "base_link"
+        t.transform.translation.x = 1.0
+        t.transform.translation.y = 1.0
+        t.transform.rotation.w = 1.0
+        cls.tf.sendTransform(t)
+        cls.objects_pub.publish(SemanticObjectArray())
+        cls.timer = rospy.Timer(rospy.Duration(0.05), cls.publish_inputs)
+        cls.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        assert cls.client.wait_for_server(rospy.Duration(30.0)), "move_base action server did not come up"
+
+    @classmethod
+    def publish_inputs(cls, _event):
+        now = rospy.Time.now()
+        cls.grid.header.stamp = now
+        cls.grid_pub.publish(cls.grid)
+        odom = Odometry()
+        odom.header.stamp = now
+        odom.header.frame_id = "odom"
+        odom.child_frame_id = "base_link"
+        odom.pose.pose.orientation.w = 1.0
+        cls.odom_pub.publish(odom)
+        currents = WheelCurrents()
+        currents.header.stamp = now
+        currents.left = currents.right = 1.0
+        currents.limit = 8.0
+        cls.currents_pub.publish(currents)
+
+    @classmethod
+    def on_plan(cls, msg):
+        with cls.lock:
+            cls.plans.append(msg)
+
+    @classmethod
+    def on_cmd(cls, msg):
+        with cls.lock:
+            cls.cmds.append(msg)
+
+    @classmethod
+    def on_state(cls, msg):
+        with cls.lock:
+            cls.states.append(msg)
+
+    def goal(self, x, y):
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = "map"
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x = x
+        goal.target_pose.pose.position.y = y
+        goal.target_pose.pose.orientation.w = 1.0
+        return goal
+
+    def wait_for(self, predicate, timeout=15.0):
+        deadline = rospy.Time.now() + rospy.Duration(timeout)
+        while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+            with self.lock:
+                if predicate():
+                    return True
+            rospy.sleep(0.05)
+        return False
+
+    def test_accepts_goal_publishes_plan_and_cmd_vel(self):
+        with self.lock:
+            del self.plans[:]
+            del self.cmds[:]
+        self.client.send_goal(self.goal(3.0, 1.5))
+        self.assertTrue(self.wait_for(lambda: any(len(p.poses) >= 2 for p in self.plans)), "no /plan")
+        with self.lock:
+            plan = [p for p in self.plans if len(p.poses) >= 2][-1]
+        self.assertEqual(plan.header.frame_id, "map")
+        self.assertAlmostEqual(plan.poses[0].pose.position.x, 1.0, delta=0.1)
+        self.assertAlmostEqual(plan.poses[-1].pose.position.x, 3.0, delta=0.1)
+        self.assertAlmostEqual(plan.poses[-1].pose.position.y, 1.5, delta=0.1)
+        self.assertTrue(
+            self.wait_for(lambda: any(abs(c.linear.x) > 1e-3 or abs(c.angular.z) > 1e-3 for c in self.cmds)),
+            "no non-zero /cmd_vel",
+        )
+        self.assertTrue(
+            self.wait_for(lambda: self.states and self.states[-1].has_goal and self.states[-1].mode_name == "following")
+        )
+        self.assertEqual(self.client.get_state(), GoalStatus.ACTIVE)
+        self.client.cancel_goal()
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        # After the preempt the robot is stopped.
+        self.assertTrue(
+            self.wait_for(lambda: self.cmds and self.cmds[-1].linear.x == 0.0 and self.cmds[-1].angular.z == 0.0)
+        )
+
+    def test_goal_in_obstacle_aborts_with_reason(self):
+        self.client.send_goal(self.goal(3.75, 3.75))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(15.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        self.assertIn("goal in an obstacle", self.client.get_goal_status_text())
+        self.assertTrue(self.wait_for(lambda: self.states and self.states[-1].mode_name == "failed"))
+
+    def test_goal_off_the_map_aborts_with_reason(self):
+        self.client.send_goal(self.goal(12.0, 1.0))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(15.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        self.assertIn("goal off the map", self.client.get_goal_status_text())
+
+    def test_simple_goal_becomes_an_action_goal(self):
+        with self.lock:
+            del self.states[:]
+        goal = PoseStamped()
+        goal.header.frame_id = "map"
+        goal.header.stamp = rospy.Time.now()
+        goal.pose.position.x = 2.0
+        goal.pose.position.y = 2.5
+        goal.pose.orientation.w = 1.0
+        self.simple_goal_pub.publish(goal)
+        self.assertTrue(
+            self.wait_for(lambda: any(s.has_goal and abs(s.goal.pose.position.y - 2.5) < 1e-6 for s in self.states)),
+            "the simple goal was not taken",
+        )
+        self.client.send_goal(self.goal(12.0, 1.0))  # preempts it and ends in an abort
+        self.client.wait_for_result(rospy.Duration(15.0))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("swipebot_planner", "test_planner_node", TestPlannerNode)

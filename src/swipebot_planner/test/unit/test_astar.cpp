@@ -1,0 +1,388 @@
+// A*, search grid and path post-processing, without ROS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <queue>
+#include <random>
+
+#include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/path_tools.h"
+
+using namespace swipebot_planner;
+
+namespace
+{
+/** Forward Dijkstra over the same step costs: the exhaustive reference (cells). */
+double dijkstra(const SearchGrid& grid, StepCost model, const Cell& start, const Cell& goal)
+{
+  std::vector<double> dist(grid.factor.size(), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const int s = grid.stride;
+  const int offsets[8] = { 1, -1, s, -s, s + 1, s - 1, -s + 1, -s - 1 };
+  dist[grid.index(start)] = 0.0;
+  open.push({ 0.0, grid.index(start) });
+  while (!open.empty())
+  {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[u])
+    {
+      continue;
+    }
+    for (int k = 0; k < 8; ++k)
+    {
+      const int v = u + offsets[k];
+      const float c = AStarPlanner::stepCost(grid, model, u, v, k >= 4);
+      if (c < kBlocked && d + c < dist[v])
+      {
+        dist[v] = d + c;
+        open.push({ dist[v], v });
+      }
+    }
+  }
+  return dist[grid.index(goal)];
+}
+
+SearchGrid randomGrid(std::mt19937& rng, int w, int h)
+{
+  SearchGrid grid;
+  grid.reset(GridGeometry{ w, h, 1.0, 0.0, 0.0 });
+  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const float r = uni(rng);
+      grid.factor[grid.index(Cell{ x, y })] = r < 0.25f ? kBlocked : 1.0f + 4.0f * uni(rng);
+    }
+  }
+  // Two rectangular zones with charges.
+  for (int k = 1; k <= 2; ++k)
+  {
+    grid.zone_charge.push_back(10.0f * uni(rng));
+    grid.zone_object.push_back(100 + k);
+    const int x0 = static_cast<int>(uni(rng) * (w - 6)), y0 = static_cast<int>(uni(rng) * (h - 6));
+    for (int y = y0; y < y0 + 5; ++y)
+    {
+      for (int x = x0; x < x0 + 5; ++x)
+      {
+        grid.zone[grid.index(Cell{ x, y })] = static_cast<uint16_t>(k);
+        grid.factor[grid.index(Cell{ x, y })] = 1.0f;
+      }
+    }
+  }
+  return grid;
+}
+
+/** A 6 m x 2 m corridor at 5 cm, walls lethal with inscribed cells within the robot radius. */
+CostGrid corridor(double length = 6.0)
+{
+  CostGrid g;
+  g.width = static_cast<int>(length / 0.05);
+  g.height = 50;  // 2.5 m: wall rows at the top and bottom
+  g.resolution = 0.05;
+  g.cost.assign(static_cast<size_t>(g.width) * g.height, kCostFree);
+  for (int y = 0; y < g.height; ++y)
+  {
+    for (int x = 0; x < g.width; ++x)
+    {
+      const double wy = g.cellCenter(Cell{ x, y }).y();
+      uint8_t c = kCostFree;
+      if (wy < 0.25 || wy > 2.25)
+      {
+        c = kCostLethal;
+      }
+      else if (wy < 0.5 || wy > 2.0)
+      {
+        c = kCostInscribed;
+      }
+      g.cost[static_cast<size_t>(y) * g.width + x] = c;
+    }
+  }
+  return g;
+}
+
+MovableObject box(uint32_t id, double x0, double y0, double x1, double y1, double push_cost)
+{
+  MovableObject o;
+  o.id = id;
+  o.footprint = { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+  o.push_cost = push_cost;
+  return o;
+}
+
+void markLethal(CostGrid* g, const MovableObject& o, double inflate)
+{
+  for (int y = 0; y < g->height; ++y)
+  {
+    for (int x = 0; x < g->width; ++x)
+    {
+      const double d = distanceToPolygon(g->cellCenter(Cell{ x, y }), o.footprint);
+      uint8_t& c = g->cost[static_cast<size_t>(y) * g->width + x];
+      if (d == 0.0)
+      {
+        c = kCostLethal;
+      }
+      else if (d <= inflate)
+      {
+        c = std::max<uint8_t>(c, kCostInscribed);
+      }
+    }
+  }
+}
+}  // namespace
+
+TEST(AStar, MatchesDijkstraOn200RandomGrids)
+{
+  std::mt19937 rng(42);
+  int solved = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    SearchGrid grid = randomGrid(rng, 20 + trial % 17, 15 + trial % 23);
+    const StepCost model = static_cast<StepCost>(trial % 3);
+    AStarParams params;
+    params.step_cost = model;
+    params.start_escape_radius = 0.0;
+    params.goal_escape_radius = 0.0;
+    AStarPlanner planner(params);
+    std::uniform_int_distribution<int> ux(0, grid.width - 1), uy(0, grid.height - 1);
+    const Cell start{ ux(rng), uy(rng) }, goal{ ux(rng), uy(rng) };
+    grid.factor[grid.index(start)] = 1.0f;
+    grid.factor[grid.index(goal)] = 1.0f;
+    const double reference = dijkstra(grid, model, start, goal);
+    const PlanResult r = planner.plan(grid, start, goal);
+    if (!std::isfinite(reference))
+    {
+      EXPECT_EQ(r.status, PlanStatus::kNoPath) << "trial " << trial;
+      continue;
+    }
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << "trial " << trial;
+    EXPECT_NEAR(r.cost, reference, 1e-3 * reference + 1e-4) << "trial " << trial;
+    ASSERT_EQ(r.cells.front(), start);
+    ASSERT_EQ(r.cells.back(), goal);
+    // The returned cells realise the reported cost.
+    double walked = 0.0;
+    for (size_t i = 1; i < r.cells.size(); ++i)
+    {
+      const Cell a = r.cells[i - 1], b = r.cells[i];
+      ASSERT_LE(std::abs(a.x - b.x) + std::abs(a.y - b.y), 2);
+      walked += AStarPlanner::stepCost(grid, model, grid.index(a), grid.index(b), a.x != b.x && a.y != b.y);
+    }
+    EXPECT_NEAR(walked, reference, 1e-3 * reference + 1e-4);
+    ++solved;
+  }
+  EXPECT_GT(solved, 100);
+}
+
+TEST(AStar, ReplanReusesOrResumesWithTheSameCost)
+{
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 30; ++trial)
+  {
+    SearchGrid grid = randomGrid(rng, 60, 50);
+    const Cell goal{ 55, 45 };
+    grid.factor[grid.index(goal)] = 1.0f;
+    AStarPlanner cached;
+    const Cell start{ 2, 3 };
+    grid.factor[grid.index(start)] = 1.0f;
+    const PlanResult first = cached.plan(grid, start, goal);
+    if (first.status != PlanStatus::kSuccess)
+    {
+      continue;
+    }
+    // A start on the previous path: answered from the cache.
+    const Cell on_path = first.cells[first.cells.size() / 3];
+    const PlanResult again = cached.plan(grid, on_path, goal);
+    ASSERT_EQ(again.status, PlanStatus::kSuccess);
+    EXPECT_TRUE(again.reused);
+    AStarPlanner fresh;
+    EXPECT_NEAR(again.cost, fresh.plan(grid, on_path, goal).cost, 1e-3);
+    // Any other start: resumed search, same cost as a fresh one.
+    const Cell other{ 30, 1 };
+    grid.factor[grid.index(other)] = 1.0f;
+    grid.version = SearchGrid::nextVersion();  // the factor edit changes the grid
+    cached.plan(grid, start, goal);
+    const PlanResult resumed = cached.plan(grid, other, goal);
+    AStarPlanner fresh2;
+    const PlanResult ref = fresh2.plan(grid, other, goal);
+    ASSERT_EQ(resumed.status, ref.status);
+    if (ref.status == PlanStatus::kSuccess)
+    {
+      EXPECT_NEAR(resumed.cost, ref.cost, 1e-3);
+    }
+  }
+}
+
+TEST(AStar, CorridorWithThreeBlockersGoesThroughTheCheapest)
+{
+  CostGrid costs = corridor();
+  // Three boxes side by side across the corridor at x = 3 m; the cheapest is the top one.
+  const std::vector<MovableObject> boxes = { box(1, 2.8, 0.25, 3.2, 0.95, 6.0), box(2, 2.8, 0.95, 3.2, 1.55, 9.0),
+                                             box(3, 2.8, 1.55, 3.2, 2.25, 3.0) };
+  for (const auto& b : boxes)
+  {
+    markLethal(&costs, b, 0.25);
+  }
+  SearchGridParams sp;
+  const SearchGrid grid = buildSearchGrid(costs, boxes, {}, sp);
+  AStarPlanner planner;
+  const PlanResult r = planner.plan(grid, Eigen::Vector2d(0.5, 1.25), Eigen::Vector2d(5.5, 1.25));
+  ASSERT_EQ(r.status, PlanStatus::kSuccess);
+  ASSERT_EQ(r.objects.size(), 1u);
+  EXPECT_EQ(r.objects[0], 3u);
+  // Charged once: the cost is the path length plus 3 s * 0.3 m/s, not per cell of the zone.
+  const double length = pathCost(grid, cellsToPath(grid, r.cells));
+  EXPECT_LT(r.cost, 5.0 * 1.6 + 0.9);
+  EXPECT_GT(r.cost, 5.0 + 0.9 - 1e-6);
+  EXPECT_TRUE(std::isfinite(length));
+
+  // Free the corridor beside the boxes: the planner takes the free way round instead.
+  std::vector<MovableObject> expensive = { box(1, 2.8, 0.95, 3.2, 1.55, 60.0) };
+  CostGrid open = corridor();
+  markLethal(&open, expensive[0], 0.25);
+  const SearchGrid grid2 = buildSearchGrid(open, expensive, {}, sp);
+  const PlanResult r2 = planner.plan(grid2, Eigen::Vector2d(0.5, 1.25), Eigen::Vector2d(5.5, 1.25));
+  ASSERT_EQ(r2.status, PlanStatus::kSuccess);
+  EXPECT_TRUE(r2.objects.empty());
+}
+
+TEST(AStar, PassesAroundAVaseEvenWhenLonger)
+{
+  CostGrid costs = corridor();
+  // A vase (fragile: never pushed) in the middle of the corridor leaves a gap at the top only.
+  const MovableObject vase = box(9, 2.8, 0.25, 3.2, 1.4, 0.5);
+  const SearchGrid grid = buildSearchGrid(costs, {}, { vase }, SearchGridParams());
+  AStarPlanner planner;
+  const Eigen::Vector2d start(0.5, 1.0), goal(5.5, 1.0);
+  const PlanResult r = planner.plan(grid, start, goal);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess);
+  for (const Cell& c : r.cells)
+  {
+    EXPECT_GT(distanceToPolygon(grid.cellCenter(c), vase.footprint), 0.25 - 1e-9);
+  }
+  EXPECT_GT(r.cost, (goal - start).norm() + 0.3);  // the detour is longer than the straight line
+}
+
+TEST(AStar, TypedFailures)
+{
+  CostGrid costs = corridor();
+  const SearchGrid grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  AStarPlanner planner;
+  EXPECT_EQ(planner.plan(grid, Eigen::Vector2d(-1.0, 1.0), Eigen::Vector2d(5.5, 1.0)).status, PlanStatus::kStartOffMap);
+  EXPECT_EQ(planner.plan(grid, Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(50.0, 1.0)).status, PlanStatus::kGoalOffMap);
+  EXPECT_EQ(planner.plan(grid, Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(5.5, 0.05)).status,
+            PlanStatus::kGoalOccupied);
+  // A start deep in the wall cannot escape; a start in an inscribed cell escapes to the nearest free one.
+  EXPECT_EQ(planner.plan(grid, Eigen::Vector2d(0.5, 0.02), Eigen::Vector2d(5.5, 1.0)).status,
+            PlanStatus::kStartOccupied);
+  const PlanResult escaped = planner.plan(grid, Eigen::Vector2d(0.5, 0.45), Eigen::Vector2d(5.5, 1.0));
+  EXPECT_EQ(escaped.status, PlanStatus::kSuccess);
+  EXPECT_TRUE(escaped.start_escaped);
+
+  CostGrid walled = corridor();
+  for (int y = 0; y < walled.height; ++y)
+  {
+    walled.cost[static_cast<size_t>(y) * walled.width + 60] = kCostLethal;
+  }
+  const SearchGrid grid2 = buildSearchGrid(walled, {}, {}, SearchGridParams());
+  EXPECT_EQ(planner.plan(grid2, Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(5.5, 1.0)).status, PlanStatus::kNoPath);
+
+  AStarPlanner cancelled;
+  EXPECT_EQ(cancelled.plan(grid, Eigen::Vector2d(0.5, 1.0), Eigen::Vector2d(5.5, 1.0), [] { return true; }).status,
+            PlanStatus::kSuccess);  // too small to reach the first cancel check
+  SearchGrid big;
+  big.reset(GridGeometry{ 1500, 1500, 0.05, 0.0, 0.0 });
+  AStarParams p;
+  p.step_cost = StepCost::kLengthTimesMean;
+  for (int y = 0; y < 1500; ++y)  // varied costs and a wall with a gap at the far end: a long search
+  {
+    for (int x = 0; x < 1500; ++x)
+    {
+      big.factor[big.index(Cell{ x, y })] =
+          x == 750 && y < 1490 ? kBlocked : 1.0f + static_cast<float>((x * 7 + y * 13) % 5);
+    }
+  }
+  AStarPlanner c2(p);
+  EXPECT_EQ(c2.plan(big, Cell{ 0, 0 }, Cell{ 1499, 0 }, [] { return true; }).status, PlanStatus::kCancelled);
+  p.timeout = 1e-9;
+  AStarPlanner timed(p);
+  EXPECT_EQ(timed.plan(big, Cell{ 0, 0 }, Cell{ 1499, 0 }).status, PlanStatus::kTimeout);
+  EXPECT_STREQ(toString(PlanStatus::kGoalOccupied), "goal in an obstacle");
+  EXPECT_STREQ(toString(PlanStatus::kNoPath), "no path");
+}
+
+TEST(PathTools, ShortcuttingNeverRaisesCostNorCrossesBlockedCells)
+{
+  std::mt19937 rng(3);
+  int checked = 0;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    SearchGrid grid = randomGrid(rng, 40, 40);
+    grid.resolution = 0.05;
+    const Cell start{ 1, 1 }, goal{ 38, 37 };
+    grid.factor[grid.index(start)] = 1.0f;
+    grid.factor[grid.index(goal)] = 1.0f;
+    AStarPlanner planner;
+    const PlanResult r = planner.plan(grid, start, goal);
+    if (r.status != PlanStatus::kSuccess)
+    {
+      continue;
+    }
+    const Path raw = cellsToPath(grid, r.cells);
+    const Path smooth = shortcutPath(grid, raw);
+    const double before = pathCost(grid, raw);
+    const double after = pathCost(grid, smooth);
+    ASSERT_TRUE(std::isfinite(before));
+    ASSERT_TRUE(std::isfinite(after));
+    EXPECT_LE(after, before + 1e-9);
+    EXPECT_LE(smooth.size(), raw.size());
+    EXPECT_EQ(smooth.front(), raw.front());
+    EXPECT_EQ(smooth.back(), raw.back());
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(SearchGrid, ZonesOverrideInflationButKeepWalls)
+{
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.25, 3.2, 1.0, 4.0);
+  markLethal(&costs, b, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  Cell inside, wall;
+  ASSERT_TRUE(grid.worldToCell(Eigen::Vector2d(3.0, 0.6), &inside));
+  ASSERT_TRUE(grid.worldToCell(Eigen::Vector2d(3.0, 0.1), &wall));
+  EXPECT_EQ(grid.factorAt(inside), 1.0f);
+  EXPECT_EQ(grid.zone_object[grid.zoneAt(inside)], 5u);
+  EXPECT_FALSE(grid.factorAt(wall) < kBlocked);
+  EXPECT_EQ(grid.objectAt(Eigen::Vector2d(3.0, 1.2)), 5u);  // within the robot radius of the box
+  EXPECT_NEAR(grid.zone_charge[1] * grid.resolution, 4.0 * 0.3, 1e-5);
+  EXPECT_EQ(costFromOccupancy(100), kCostLethal);
+  EXPECT_EQ(costFromOccupancy(99), kCostInscribed);
+  EXPECT_EQ(costFromOccupancy(-1), kCostUnknown);
+  EXPECT_EQ(costFromOccupancy(0), kCostFree);
+  EXPECT_EQ(costFromOccupancy(98), 252);
+  EXPECT_EQ(costFromOccupancy(1), 1);
+}
+
+TEST(PathTools, BlockedAheadIgnoresOnlyThePushedObject)
+{
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.0, 0.8, 2.4, 1.6, 4.0);
+  markLethal(&costs, b, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  const Path path = { { 1.5, 1.2 }, { 2.2, 1.2 }, { 3.0, 1.2 } };
+  EXPECT_TRUE(blockedAhead(grid, path, 0, 1.0, 0));
+  EXPECT_FALSE(blockedAhead(grid, path, 0, 1.0, 5));
+  EXPECT_FALSE(blockedAhead(grid, path, 0, 0.2, 0));  // the box is farther than the check distance
+  const ZoneEntry entry = firstZoneEntry(grid, path);
+  EXPECT_EQ(entry.object_id, 5u);
+  EXPECT_NEAR(entry.distance, 0.25, 0.06);
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

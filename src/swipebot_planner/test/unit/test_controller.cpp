@@ -1,0 +1,189 @@
+// Pure pursuit and the push supervisor with synthetic poses and timestamps, without ROS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swipebot_planner/pure_pursuit.h"
+#include "swipebot_planner/push_supervisor.h"
+
+using namespace swipebot_planner;
+
+namespace
+{
+Path circle(double radius, int n)
+{
+  Path p;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double a = -M_PI / 2 + M_PI * i / n;  // half circle, counter-clockwise, centre (0, 0)
+    p.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return p;
+}
+
+Observation pushingObs(double now, double current, double x)
+{
+  Observation o;
+  o.now = now;
+  o.has_goal = true;
+  o.has_path = true;
+  o.path_object = 7;
+  o.distance_to_object = 0.0;
+  o.currents_valid = true;
+  o.current = current;
+  o.current_limit = 8.0;
+  o.position = Eigen::Vector2d(x, 0.0);
+  return o;
+}
+}  // namespace
+
+TEST(PurePursuit, CirclePathYieldsTheCircleCurvature)
+{
+  const double radius = 2.0;
+  PurePursuit pp;
+  pp.setPath(circle(radius, 400));
+  // On the circle at angle -60 deg, heading along the tangent (counter-clockwise).
+  const double a = -M_PI / 3;
+  Pose2D pose{ radius * std::cos(a), radius * std::sin(a), a + M_PI / 2 };
+  PursuitCommand cmd;
+  for (int i = 0; i < 60; ++i)  // let the speed ramp up
+  {
+    cmd = pp.compute(pose, 0.05, nullptr, 1e9);
+  }
+  EXPECT_NEAR(cmd.curvature, 1.0 / radius, 0.02);
+  ASSERT_GT(cmd.cmd.linear, 0.1);
+  EXPECT_NEAR(cmd.cmd.angular / cmd.cmd.linear, 1.0 / radius, 0.02);
+  EXPECT_FALSE(cmd.rotating_in_place);
+  EXPECT_LE(cmd.cmd.linear, pp.params().max_linear_speed + 1e-9);
+}
+
+TEST(PurePursuit, RotatesInPlaceWhenThePathIsBehind)
+{
+  PurePursuit pp;
+  pp.setPath({ { 0.0, 0.0 }, { -1.0, 0.0 }, { -2.0, 0.0 } });
+  PursuitCommand cmd;
+  for (int i = 0; i < 20; ++i)
+  {
+    cmd = pp.compute(Pose2D{ 0.0, 0.0, 0.0 }, 0.05, nullptr, 1e9);
+  }
+  EXPECT_TRUE(cmd.rotating_in_place);
+  EXPECT_DOUBLE_EQ(cmd.cmd.linear, 0.0);
+  EXPECT_NEAR(std::abs(cmd.cmd.angular), pp.params().max_angular_speed, 1e-9);
+}
+
+TEST(PurePursuit, PushSpeedGoalApproachAndAccelerationLimits)
+{
+  PurePursuit pp;
+  pp.setPath({ { 0.0, 0.0 }, { 5.0, 0.0 } });
+  const auto in_zone = [](const Eigen::Vector2d& p) { return p.x() > 0.2; };
+  PursuitCommand cmd = pp.compute(Pose2D{ 0.0, 0.0, 0.0 }, 0.05, nullptr, 1e9);
+  EXPECT_NEAR(cmd.cmd.linear, pp.params().max_linear_accel * 0.05, 1e-9);  // ramped
+  for (int i = 0; i < 100; ++i)
+  {
+    cmd = pp.compute(Pose2D{ 0.0, 0.0, 0.0 }, 0.05, in_zone, 1e9);
+  }
+  EXPECT_TRUE(cmd.pushing);
+  EXPECT_NEAR(cmd.cmd.linear, pp.params().push_speed, 1e-9);
+  PurePursuit near_goal;
+  near_goal.setPath({ { 0.0, 0.0 }, { 5.0, 0.0 } });
+  for (int i = 0; i < 100; ++i)
+  {
+    cmd = near_goal.compute(Pose2D{ 4.7, 0.0, 0.0 }, 0.05, nullptr, 1e9);
+  }
+  EXPECT_LT(cmd.cmd.linear, std::sqrt(2.0 * near_goal.params().approach_decel * 0.3) + 1e-9);
+  cmd = near_goal.compute(Pose2D{ 4.85, 0.0, 0.0 }, 0.05, nullptr, 1e9);
+  EXPECT_TRUE(cmd.goal_reached);
+}
+
+TEST(PushSupervisor, ShortCurrentSpikeIsIgnored)
+{
+  PushSupervisor sup;
+  double t = 0.0, x = 0.0;
+  for (; t < 1.0; t += 0.02, x += 0.0024)
+  {
+    EXPECT_EQ(sup.update(pushingObs(t, 3.0, x)).mode, Mode::kPushing);
+  }
+  for (double end = t + 0.3; t < end; t += 0.02, x += 0.0024)  // 0.3 s spike < 0.5 s hold
+  {
+    const Decision d = sup.update(pushingObs(t, 12.0, x));
+    EXPECT_FALSE(d.report_too_heavy);
+  }
+  for (double end = t + 2.0; t < end; t += 0.02, x += 0.0024)
+  {
+    const Decision d = sup.update(pushingObs(t, 3.0, x));
+    EXPECT_EQ(d.mode, Mode::kPushing);
+    EXPECT_TRUE(d.pushing);
+    EXPECT_TRUE(d.replan_now);
+  }
+}
+
+TEST(PushSupervisor, SustainedCurrentAbortsReportsBacksOffAndReplans)
+{
+  PushSupervisor sup;
+  double t = 0.0, x = 0.0;
+  for (; t < 1.0; t += 0.02, x += 0.0024)
+  {
+    sup.update(pushingObs(t, 3.0, x));
+  }
+  Decision d;
+  double stall_start = t;
+  for (; t < stall_start + 2.0; t += 0.02)
+  {
+    d = sup.update(pushingObs(t, 7.9, x));
+    if (d.report_too_heavy)
+    {
+      break;
+    }
+  }
+  ASSERT_TRUE(d.report_too_heavy);
+  EXPECT_EQ(d.heavy_object, 7u);
+  EXPECT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_NE(d.reason.find("> 7.2 A"), std::string::npos) << d.reason;
+  EXPECT_GE(t - stall_start, sup.params().current_hold_time);
+  // Reversing until back_off_distance, then replanning.
+  d = sup.update(pushingObs(t += 0.02, 0.5, x - 0.1));
+  EXPECT_TRUE(d.reverse);
+  EXPECT_FALSE(d.report_too_heavy);
+  d = sup.update(pushingObs(t += 0.02, 0.5, x - 0.45));
+  EXPECT_EQ(d.mode, Mode::kReplanning);
+  EXPECT_TRUE(d.replan_now);
+  Observation free_path = pushingObs(t += 0.02, 0.5, x - 0.45);
+  free_path.path_object = 0;
+  EXPECT_EQ(sup.update(free_path).mode, Mode::kFollowing);
+}
+
+TEST(PushSupervisor, NoProgressAbortsAndFreePathIsTaken)
+{
+  PushSupervisor sup;
+  Decision d;
+  double t = 0.0;
+  for (; t < 10.0 && !d.report_too_heavy; t += 0.05)
+  {
+    d = sup.update(pushingObs(t, 2.0, 1.0));  // not moving
+  }
+  ASSERT_TRUE(d.report_too_heavy);
+  EXPECT_NE(d.reason.find("no progress"), std::string::npos);
+  EXPECT_NEAR(t, sup.params().progress_timeout, 0.2);
+
+  PushSupervisor other;
+  Observation far = pushingObs(0.0, 0.0, 0.0);
+  far.distance_to_object = 2.0;
+  EXPECT_EQ(other.update(far).mode, Mode::kApproaching);
+  EXPECT_EQ(other.update(pushingObs(0.1, 2.0, 0.0)).mode, Mode::kPushing);
+  Observation opened = pushingObs(0.2, 2.0, 0.0);
+  opened.path_object = 0;
+  EXPECT_EQ(other.update(opened).mode, Mode::kFollowing);
+  Observation reached = opened;
+  reached.goal_reached = true;
+  EXPECT_EQ(other.update(reached).mode, Mode::kSucceeded);
+  Observation failed = opened;
+  failed.plan_failed = true;
+  EXPECT_EQ(other.update(failed).mode, Mode::kFailed);
+  EXPECT_STREQ(modeName(Mode::kBackingOff), "backing_off");
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
