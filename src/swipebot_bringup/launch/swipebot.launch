@@ -26,8 +26,8 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="gui" value="$(arg gui)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
-    <param name="camera_width" value="$(arg camera_width)"/>
-    <param name="camera_height" value="$(arg camera_height)"/>
+    <param name="camera/width" value="$(arg camera_width)"/>
+    <param name="camera/height" value="$(arg camera_height)"/>
   </node>
 
   <node pkg="swipebot_segmentation" type="segmentation_node" name="segmentation_node" output="screen" respawn="true">

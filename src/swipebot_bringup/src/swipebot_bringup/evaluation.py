@@ -61,7 +61,8 @@ class RunRecord:
     objects_end: dict[str, ObjectPose]
     contacts: list[Contact]
     shortest_path_m: float | None = None
-    pushes_reported: list[str] = dataclasses.field(default_factory=list)  # planner "too heavy" reports etc.
+    modes: list[str] = dataclasses.field(default_factory=list)  # planner mode names, in order, deduplicated
+    feedback: list[str] = dataclasses.field(default_factory=list)  # "object 3 too_heavy: <reason>" reports
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)

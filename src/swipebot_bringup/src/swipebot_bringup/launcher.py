@@ -79,8 +79,8 @@ def node_overrides(opts: BringupOptions, scenario) -> dict[str, dict]:
             "seed": opts.seed,
             "real_time_factor": opts.real_time_factor,
             "gui": opts.gui,
-            "camera_width": opts.camera_width,
-            "camera_height": opts.camera_height,
+            "camera/width": opts.camera_width,
+            "camera/height": opts.camera_height,
         },
         "segmentation_node": {"perception": "network" if opts.perception == "cnn" else "oracle"},
         "costmap_node": costmap_geometry(scenario),
@@ -96,7 +96,7 @@ class Recorder:
         import tf2_ros
         from nav_msgs.msg import OccupancyGrid
 
-        from swipebot_msgs.msg import ContactEvent, NavigationState, SemanticObjectArray
+        from swipebot_msgs.msg import ContactEvent, NavigationState, ObjectFeedback, SemanticObjectArray
 
         self.rospy = rospy
         self.scenario = scenario
@@ -109,6 +109,7 @@ class Recorder:
         self.costmap = None
         self.cost_objects = None
         self.states: list[str] = []
+        self.feedback: list[str] = []
         self.last_state = None
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -118,6 +119,7 @@ class Recorder:
             rospy.Subscriber("/costmap/combined", OccupancyGrid, self._on_costmap, queue_size=1),
             rospy.Subscriber("/costmap/objects", SemanticObjectArray, self._on_cost_objects, queue_size=1),
             rospy.Subscriber("/planner/state", NavigationState, self._on_state, queue_size=10),
+            rospy.Subscriber("/costmap/object_feedback", ObjectFeedback, self._on_feedback, queue_size=10),
         ]
         self.timer = None
 
@@ -159,6 +161,11 @@ class Recorder:
             self.last_state = msg
             if not self.states or self.states[-1] != msg.mode_name:
                 self.states.append(msg.mode_name)
+
+    def _on_feedback(self, msg):
+        names = {0: "movable", 1: "too_heavy", 2: "unmovable", 3: "fragile"}
+        with self.lock:
+            self.feedback.append("object %d %s: %s" % (msg.object_id, names.get(msg.state, msg.state), msg.reason))
 
     def poses(self, msg) -> dict[str, ev.ObjectPose]:
         """Ground-truth object poses keyed by scenario name (id = index + 1)."""
@@ -447,7 +454,8 @@ class Bringup:
                 objects_end=recorder.poses(recorder.last_objects),
                 contacts=list(recorder.contacts),
                 shortest_path_m=shortest_path(self.scenario, classes),
-                pushes_reported=list(recorder.states),
+                modes=list(recorder.states),
+                feedback=list(recorder.feedback),
             )
 
     def _shutdown(self) -> None:
