@@ -15,6 +15,7 @@
   <depend>message_filters</depend>
   <depend>cv_bridge</depend>
   <depend>swipebot_msgs</depend>
+  <exec_depend>swipebot_sim</exec_depend>  <!-- generate_data renders with its ROS-free API -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -39,18 +39,27 @@ class Segmenter:
         return cls(model, meta["mean"], meta["std"], size, device, meta)
 
     @torch.inference_mode()
-    def predict_small(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Labels (uint8) and confidence (float32) at the network's input size."""
+    def logits(self, rgb: np.ndarray) -> torch.Tensor:
+        """The network's (1, C, h, w) logits at the input size for an HxWx3 uint8 RGB image."""
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise InputError("expected an HxWx3 uint8 RGB image, got shape %s dtype %s" % (rgb.shape, rgb.dtype))
         w, h = self.input_size
         if rgb.shape[:2] != (h, w):
             rgb = cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
         x = torch.from_numpy(np.ascontiguousarray(rgb)).to(self.device).permute(2, 0, 1).unsqueeze(0).float()
-        x = x * self._scale + self._shift
-        logits = self.model(x)["out"]
+        return self.model(x * self._scale + self._shift)["out"]
+
+    @staticmethod
+    def labels_from_logits(logits: torch.Tensor, out_hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """Argmax labels (uint8) and their softmax probability (float32), nearest-resized to ``out_hw``."""
         conf, labels = torch.softmax(logits, dim=1).max(dim=1)
-        return labels[0].to(torch.uint8).cpu().numpy(), conf[0].float().cpu().numpy()
+        labels = labels[0].to(torch.uint8).cpu().numpy()
+        conf = conf[0].float().cpu().numpy()
+        h, w = out_hw
+        if labels.shape != (h, w):
+            labels = cv2.resize(labels, (w, h), interpolation=cv2.INTER_NEAREST)
+            conf = cv2.resize(conf, (w, h), interpolation=cv2.INTER_NEAREST)
+        return labels, conf
 
     def predict(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Labels (uint8 class ids) and confidence (float32 softmax probability) at ``rgb``'s size.
@@ -58,12 +67,7 @@ class Segmenter:
         The network runs at ``input_size``; its outputs are resized back with nearest neighbour
         (labels stay class ids).
         """
-        labels, conf = self.predict_small(rgb)
-        h, w = rgb.shape[:2]
-        if labels.shape != (h, w):
-            labels = cv2.resize(labels, (w, h), interpolation=cv2.INTER_NEAREST)
-            conf = cv2.resize(conf, (w, h), interpolation=cv2.INTER_NEAREST)
-        return labels, conf
+        return self.labels_from_logits(self.logits(rgb), rgb.shape[:2])
 
 
 def palette_array(classes) -> np.ndarray:

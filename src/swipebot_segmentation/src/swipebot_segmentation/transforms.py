@@ -1,0 +1,113 @@
+"""Paired image/mask transforms (torchvision-references style, ROS-free).
+
+Every transform is called as ``image, mask = t(image, mask)`` on tensors: ``image`` uint8
+(3, H, W) until :class:`Normalize` makes it float, ``mask`` (H, W) integer class ids. Geometry is
+applied jointly with bilinear interpolation for the image and nearest for the mask (class ids
+are never blended); pixels that a transform brings in from outside the image get mask value
+:data:`IGNORE` (255), which the loss and the metrics skip.
+"""
+
+from __future__ import annotations
+
+import random
+
+import torch
+from torchvision.transforms import InterpolationMode
+from torchvision.transforms.v2 import functional as F
+
+IGNORE = 255
+
+
+class Compose:
+    def __init__(self, transforms):
+        self.transforms = list(transforms)
+
+    def __call__(self, image, mask):
+        for t in self.transforms:
+            image, mask = t(image, mask)
+        return image, mask
+
+
+class Resize:
+    """To exactly ``size`` = (width, height)."""
+
+    def __init__(self, size):
+        self.hw = [int(size[1]), int(size[0])]
+
+    def __call__(self, image, mask):
+        if list(image.shape[-2:]) == self.hw:
+            return image, mask
+        image = F.resize(image, self.hw, interpolation=InterpolationMode.BILINEAR, antialias=True)
+        mask = F.resize(mask[None], self.hw, interpolation=InterpolationMode.NEAREST)[0]
+        return image, mask
+
+
+class RandomHorizontalFlip:
+    def __init__(self, p=0.5):
+        self.p = p
+
+    def __call__(self, image, mask):
+        if random.random() < self.p:
+            return F.horizontal_flip(image), F.horizontal_flip(mask)
+        return image, mask
+
+
+class RandomAffine:
+    """The paper's rotation, translation and scaling, applied jointly to image and mask.
+
+    ``degrees``: rotation uniformly in [-degrees, degrees]; ``translate``: fraction of the width /
+    height, uniformly in [-t, t]; ``scale``: (min, max) zoom factor.
+    """
+
+    def __init__(self, degrees=10.0, translate=0.1, scale=(0.75, 1.25), p=1.0):
+        self.degrees, self.translate, self.scale, self.p = float(degrees), float(translate), tuple(scale), p
+
+    def __call__(self, image, mask):
+        if random.random() >= self.p:
+            return image, mask
+        h, w = image.shape[-2:]
+        angle = random.uniform(-self.degrees, self.degrees)
+        tx = round(random.uniform(-self.translate, self.translate) * w)
+        ty = round(random.uniform(-self.translate, self.translate) * h)
+        scale = random.uniform(*self.scale)
+        image = F.affine(
+            image, angle=angle, translate=[tx, ty], scale=scale, shear=[0.0], interpolation=InterpolationMode.BILINEAR
+        )
+        mask = F.affine(
+            mask[None],
+            angle=angle,
+            translate=[tx, ty],
+            scale=scale,
+            shear=[0.0],
+            interpolation=InterpolationMode.NEAREST,
+            fill=IGNORE,
+        )[0]
+        return image, mask
+
+
+class RandomIntensity:
+    """The paper's random intensity shift: brightness +-``brightness`` x 255, contrast and saturation
+    factors in [1 - c, 1 + c]; image only."""
+
+    def __init__(self, brightness=0.2, contrast=0.3, saturation=0.3, p=0.8):
+        self.brightness, self.contrast, self.saturation, self.p = brightness, contrast, saturation, p
+
+    def __call__(self, image, mask):
+        if random.random() >= self.p:
+            return image, mask
+        img = image.float()
+        img = F.adjust_contrast(img / 255.0, random.uniform(1 - self.contrast, 1 + self.contrast))
+        img = F.adjust_saturation(img, random.uniform(1 - self.saturation, 1 + self.saturation))
+        img = img + random.uniform(-self.brightness, self.brightness)
+        return (img.clamp(0.0, 1.0) * 255.0 + 0.5).to(torch.uint8), mask
+
+
+class Normalize:
+    """uint8 image -> float ((x / 255 - mean) / std); mask -> int64."""
+
+    def __init__(self, mean, std):
+        self.mean = torch.tensor(mean, dtype=torch.float32).view(3, 1, 1)
+        self.std = torch.tensor(std, dtype=torch.float32).view(3, 1, 1)
+
+    def __call__(self, image, mask):
+        return (image.float() / 255.0 - self.mean) / self.std, mask.long()

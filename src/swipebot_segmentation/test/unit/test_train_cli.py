@@ -1,0 +1,66 @@
+"""The train / evaluate CLIs on a tiny generated dataset: epochs, resume, outputs, figures."""
+
+import json
+import os
+
+import numpy as np
+
+from swipebot_segmentation import evaluate, train
+from swipebot_segmentation.dataset import DatasetWriter, class_cardinality, read_sample, read_split
+from swipebot_segmentation.models import load_model_file
+
+NAMES = ["background", "box", "trash_can", "food_trolley", "glass_vase"]
+
+
+def tiny_dataset(root, n=6, size=(48, 32)):
+    rng = np.random.default_rng(0)
+    writer = DatasetWriter(root, 5, {"generator": "test", "seed": 0, "size": list(size)})
+    for i in range(n):
+        rgb = rng.integers(0, 60, (size[1], size[0], 3), dtype=np.uint8)
+        labels = np.zeros((size[1], size[0]), np.uint8)
+        labels[8:24, 10:30] = 1 + i % 4
+        rgb[labels > 0] = 200
+        depth = np.full(labels.shape, 1.25, np.float32)
+        split = ["train", "train", "val", "test"][i % 4] if i > 1 else "train"
+        writer.add(i, split, rgb, labels, depth)
+    return writer.close()
+
+
+def test_dataset_layout_round_trip(tmp_path):
+    manifest = tiny_dataset(str(tmp_path))
+    assert manifest["format"] == "swipebot_segmentation/dataset/1" and manifest["count"] == 6
+    ids = read_split(str(tmp_path), "train")
+    rgb, labels, depth = read_sample(str(tmp_path), ids[0], depth=True)
+    assert rgb.shape == (32, 48, 3) and labels.max() > 0
+    np.testing.assert_allclose(depth, 1.25)  # millimetre PNG
+    counts = class_cardinality([str(tmp_path)], "train", 5)
+    assert counts.sum() == len(ids) * 32 * 48
+
+
+def test_train_resume_and_evaluate(tmp_path):
+    data = str(tmp_path / "data")
+    tiny_dataset(data)
+    out = str(tmp_path / "run")
+    common = ["--data", data, "--input-size", "48", "32", "--batch-size", "2", "--lr", "0.01", "--workers", "0"]
+    common += ["--output-dir", out, "--no-progress", "--threads", "1", "--seed", "3"]
+    assert train.main(common + ["--epochs", "1"]) == 0
+    assert train.main(common + ["--epochs", "2", "--resume", os.path.join(out, "checkpoint.pth")]) == 0
+    with open(os.path.join(out, "history.json")) as f:
+        history = json.load(f)["history"]
+    assert [h["epoch"] for h in history] == [0, 1]
+    assert all(len(h["val_iou"]) == 5 and h["val_ce"] > 0 for h in history)
+    assert os.path.getsize(os.path.join(out, "curves.png")) > 1000
+    _model, meta = load_model_file(os.path.join(out, "model_last.pt"), NAMES)
+    assert meta["info"]["epochs"] == 2 and meta["input_size"] == [48, 32]
+    ev = str(tmp_path / "eval")
+    assert (
+        evaluate.main(
+            ["--model", os.path.join(out, "model_last.pt"), "--data", data, "--output-dir", ev, "--no-progress"]
+        )
+        == 0
+    )
+    with open(os.path.join(ev, "metrics.json")) as f:
+        metrics = json.load(f)
+    assert metrics["images"] == 1 and set(metrics["iou"]) == set(NAMES)
+    assert np.array(metrics["confusion_matrix"]).sum() == 32 * 48
+    assert os.path.exists(os.path.join(ev, "confusion_matrix.png"))
