@@ -8,5 +8,14 @@ catkin_python_setup()
 
 catkin_package(CATKIN_DEPENDS geometry_msgs nav_msgs rosgraph_msgs rospy sensor_msgs std_msgs std_srvs swipebot_msgs tf2_ros)
 
-install(DIRECTORY scenarios urdf
+catkin_install_python(PROGRAMS nodes/sim_node bench/bench_realtime.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(DIRECTORY config launch scenarios urdf
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/sim_node.test)
+  add_rostest(test/rostest/watchdog.test)
+endif()

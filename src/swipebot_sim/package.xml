@@ -18,7 +18,9 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>swipebot_msgs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
