@@ -169,11 +169,12 @@ class SegmentationNode:
         depth = image_to_numpy(depth_msg, DEPTH_ENCODINGS, rospy.resolve_name(TOPIC_DEPTH))
         gt = image_to_numpy(gt_msg, LABEL_ENCODINGS, rospy.resolve_name(TOPIC_GT)) if gt_msg is not None else None
         intr = camera_info_to_intrinsics(info_msg, rgb.shape[1], rgb.shape[0])
-        result = self.pipeline.process(rgb, depth, intr, gt)
+        with_overlay = self.pub_overlay.get_num_connections() > 0  # rviz only: skip the work otherwise
+        result = self.pipeline.process(rgb, depth, intr, gt, with_overlay)
         header = color_msg.header
         self.pub_points.publish(cloud_to_msg(result.cloud, header))
         self.pub_labels.publish(numpy_to_image(result.labels, "mono8", header))
-        if self.pub_overlay.get_num_connections():
+        if with_overlay:
             self.pub_overlay.publish(numpy_to_image(result.overlay, "rgb8", header))
         self.frames += 1
         self._sum_total += result.total_s

@@ -18,7 +18,7 @@ from .projection import BackProjector, Intrinsics
 class FrameResult:
     labels: np.ndarray  # uint8 HxW class ids, the colour image's size
     confidence: np.ndarray | None  # float32 HxW softmax probability of the label (None in oracle mode = 1.0)
-    overlay: np.ndarray  # uint8 HxWx3 RGB
+    overlay: np.ndarray | None  # uint8 HxWx3 RGB (None when not asked for)
     cloud: np.ndarray  # POINT_DTYPE records
     inference_s: float = 0.0
     total_s: float = 0.0
@@ -36,7 +36,12 @@ class FramePipeline:
         self.overlay_alpha = float(overlay_alpha)
 
     def process(
-        self, rgb: np.ndarray, depth: np.ndarray, intr: Intrinsics, gt_labels: np.ndarray | None = None
+        self,
+        rgb: np.ndarray,
+        depth: np.ndarray,
+        intr: Intrinsics,
+        gt_labels: np.ndarray | None = None,
+        with_overlay: bool = True,
     ) -> FrameResult:
         start = time.perf_counter()
         if rgb.ndim != 3 or rgb.shape[2] != 3:
@@ -57,11 +62,13 @@ class FramePipeline:
                     "ground-truth labels %dx%d and depth %dx%d differ in size"
                     % (gt_labels.shape[1], gt_labels.shape[0], depth.shape[1], depth.shape[0])
                 )
-            if not self.valid_ids[gt_labels].all():
+            if gt_labels.dtype != np.uint8:
+                raise InputError("ground-truth labels must be uint8 class ids, got %s" % gt_labels.dtype)
+            if not self.valid_ids[np.bincount(gt_labels.reshape(-1), minlength=256) > 0].all():
                 unknown = sorted(set(np.unique(gt_labels).tolist()) - set(np.flatnonzero(self.valid_ids).tolist()))
                 raise InputError("ground-truth labels contain ids %s not in semantic_classes.yaml" % unknown)
             labels = gt_labels
         inference_s = time.perf_counter() - start
         cloud = self.projector.labelled_cloud(depth, labels, intr, confidence)
-        over = overlay(rgb, labels, self.palette, self.overlay_alpha)
+        over = overlay(rgb, labels, self.palette, self.overlay_alpha) if with_overlay else None
         return FrameResult(labels, confidence, over, cloud, inference_s, time.perf_counter() - start)
