@@ -9,7 +9,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>pluginlib</depend>
+  <depend>class_loader</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -23,8 +25,14 @@
   <depend>swipebot_msgs</depend>
   <depend>libpcl-all-dev</depend>
   <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rospy</test_depend>
+
+  <export>
+    <swipebot_costmap_layers plugin="${prefix}/layer_plugins.xml"/>
+  </export>
 </package>

@@ -1,0 +1,74 @@
+# costmap_node parameters (private, ~name). Every key is documented here once; the core mirrors
+# them in CostmapParams / CloudPipelineParams / TrackerParams (semantic_costmap.h,
+# cloud_pipeline.h, object_tracker.h) with the same defaults and validate()s them at start-up:
+# a bad value stops the node with the reason. Frames and topics: docs/architecture.md.
+
+map_frame: map                    # frame of every grid, footprint and centroid
+robot_frame: base_link            # the robot; its footprint (robot_radius) is never an obstacle
+cloud_topic: segmentation/points  # sensor_msgs/PointCloud2 x y z label [confidence], any frame
+scan_topic: scan                  # sensor_msgs/LaserScan
+update_rate: 5.0                  # Hz: layers updated and /costmap/* published at this rate
+transform_timeout: 0.2            # s to wait for tf at a message's stamp before dropping it (throttled warning)
+# semantic_classes: <path>        # default: swipebot_msgs/config/semantic_classes.yaml
+
+# Grid in the map frame (bringup sets these per scenario).
+size_x: 20.0          # m along map x
+size_y: 20.0          # m along map y
+resolution: 0.05      # m per cell
+origin_x: -5.0        # m, map x of the grid's corner (cell 0, 0)
+origin_y: -10.0       # m, map y of the grid's corner
+robot_radius: 0.25    # m: inscribed radius (253 within it of lethal cells) and the robot's own footprint
+raytrace_range: 8.0   # m: LIDAR rays clear cells (and prove object cells free) at most this far
+obstacle_range: 8.0   # m: LIDAR hits farther than this are not marked
+max_pending_scans: 40  # scans buffered between two updates (oldest dropped)
+
+cloud:
+  min_obstacle_height: 0.04  # m, map z: lower points are floor (background ones prove their cell free)
+  max_obstacle_height: 2.0   # m, map z: higher points (ceiling) are dropped
+  max_range: 6.0             # m from the camera: farther points are dropped (depth noise)
+  min_confidence: 0.5        # object points with a lower label confidence are dropped
+  voxel_leaf: 0.04           # m, per-class voxel size (downsampling before SOR)
+  sor_mean_k: 8              # Statistical Outlier Removal neighbours (0 = off)
+  sor_stddev: 1.0            # SOR threshold, standard deviations of the mean neighbour distance
+  cluster_tolerance: 0.12    # m, Euclidean clustering distance (objects closer than this merge)
+  min_cluster_voxels: 4      # smaller clusters are noise
+  min_footprint_depth: 0.3   # m: the camera sees near faces only; shallower footprints are extended away from it to this depth (0 = off)
+
+tracker:
+  match_distance: 0.5           # m: a cluster within this of a tracked object's centroid (same class) keeps its id;
+                                #    the footprint becomes the new view + the old extent not proven free
+  clear_fraction: 0.5           # an unseen object is forgotten once this fraction of its interior cells is proven free
+
+# Layers, in update order (costmap_2d's plugins list); each reads ~<name>/<key>.
+plugins:
+  - {name: static_layer, type: "swipebot_costmap_layers::StaticLayer"}
+  - {name: unmovable_layer, type: "swipebot_costmap_layers::UnmovableLayer"}
+  - {name: movable_layer, type: "swipebot_costmap_layers::MovableLayer"}
+  - {name: action_cost_layer, type: "swipebot_costmap_layers::ActionCostLayer"}
+  - {name: inflation_layer, type: "swipebot_costmap_layers::InflationLayer"}
+
+static_layer:             # published on /costmap/static
+  enabled: true
+  use_lidar: true         # mark LIDAR hits (lethal unless explained by a tracked object), clear by ray tracing
+  explain_margin: 0.1     # m: hits within this of a tracked object's footprint are that object, not lethal
+  static_map: ""          # optional map_server YAML (+ PGM): occupied cells lethal
+  track_unknown: false    # true: the static map's unknown cells are 255 (unknown) instead of free
+
+unmovable_layer:          # published on /costmap/unmovable; fragile margin = keep_out_m of the class
+  enabled: true
+
+movable_layer:            # published on /costmap/movable
+  enabled: true
+  cost_base: 60.0         # cost of a movable object's cells = cost_base + cost_per_second * push_cost_s,
+  cost_per_second: 8.0    #   clamped to [1, 252]: never inscribed or lethal
+
+action_cost_layer:        # published on /costmap/action_cost (min(98, round(2 x seconds)); too heavy 100)
+  enabled: true
+
+inflation_layer:
+  enabled: true
+  inflation_radius: 0.6             # m: lethal cells inflated out to this distance
+  cost_scaling_factor: 10.0         # 1/m: 252 * exp(-factor * (d - robot_radius)) beyond the inscribed radius
+  inflate_movable: true             # movable objects inflated by their own cost (never 253/254)
+  movable_inflation_radius: 0.6     # m
+  movable_cost_scaling_factor: 10.0 # 1/m

@@ -1,0 +1,47 @@
+// The object tracker (ROS-free): keeps each object's id stable across frames, updates its pose
+// when it is seen (pushed objects move), keeps it while unseen (the camera sees ~70 degrees, and
+// nothing of an object it is pushing), and forgets it only when its cells are proven free.
+#ifndef SWIPEBOT_COSTMAP_LAYERS_OBJECT_TRACKER_H
+#define SWIPEBOT_COSTMAP_LAYERS_OBJECT_TRACKER_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swipebot_costmap_layers/cloud_pipeline.h"
+#include "swipebot_costmap_layers/world_model.h"
+
+namespace swipebot_costmap_layers
+{
+struct TrackerParams
+{
+  double match_distance{ 0.5 };  ///< m, max centroid distance for a cluster to keep an object's id
+  double clear_fraction{ 0.5 };  ///< unseen object forgotten when this fraction of its cells is proven free
+  void validate() const;
+};
+
+class ObjectTracker
+{
+public:
+  void configure(const TrackerParams& params, const swipebot_msgs::SemanticClasses& classes);
+
+  /// Associates this frame's clusters with the tracked objects (world.objects, updated in place),
+  /// using world.free_epoch for the current epoch, then advances world.epoch.
+  void update(const std::vector<Cluster>& clusters, double stamp_s, const CostmapGrid& grid, WorldModel& world);
+
+  /// Feedback ("object 3 too heavy"). Returns false with `message` set for an unknown id or state.
+  bool setState(WorldModel& world, std::uint32_t id, std::uint8_t state, std::string& message) const;
+  void clear(WorldModel& world);
+
+private:
+  void refresh(TrackedObject& obj) const;  ///< state and push cost from class and feedback
+  double freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
+
+  TrackerParams params_;
+  const swipebot_msgs::SemanticClasses* classes_{ nullptr };
+  std::uint32_t next_id_{ 1 };
+};
+
+}  // namespace swipebot_costmap_layers
+
+#endif  // SWIPEBOT_COSTMAP_LAYERS_OBJECT_TRACKER_H

@@ -1,0 +1,48 @@
+#include "swipebot_costmap_layers/object_layers.h"
+
+#include <algorithm>
+
+#include "swipebot_costmap_layers/geometry.h"
+#include "swipebot_costmap_layers/layered_costmap.h"
+
+namespace swipebot_costmap_layers
+{
+void ObjectLayer::matchSize()
+{
+  const CostmapGrid& m = layered_costmap_->master();
+  grid_.resize(m.sizeX(), m.sizeY(), m.resolution(), m.originX(), m.originY());
+}
+
+void ObjectLayer::reset()
+{
+  grid_.reset();
+}
+
+void ObjectLayer::updateBounds(double /*robot_x*/, double /*robot_y*/, Bounds& bounds)
+{
+  // Objects move and vanish between updates: the layer repaints its whole grid each time.
+  if (!grid_.sameGeometry(layered_costmap_->master()))
+  {
+    matchSize();
+  }
+  grid_.reset();
+  bounds.expand(grid_.originX(), grid_.originY(), grid_.originX() + grid_.sizeX() * grid_.resolution(),
+                grid_.originY() + grid_.sizeY() * grid_.resolution());
+}
+
+void ObjectLayer::paint(const TrackedObject& obj, double margin_m, std::uint8_t cost, bool tag)
+{
+  rasterizePolygon(grid_, obj.footprint, margin_m,
+                   [&](int i, int j)
+                   {
+                     const std::size_t k = grid_.index(i, j);
+                     grid_.costs()[k] = std::max(grid_.costs()[k], cost);
+                     if (tag)
+                     {
+                       grid_.objectIds()[k] = obj.id;
+                       grid_.pushCosts()[k] = static_cast<float>(obj.push_cost_s);
+                     }
+                   });
+}
+
+}  // namespace swipebot_costmap_layers

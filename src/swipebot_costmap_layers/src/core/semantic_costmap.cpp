@@ -1,0 +1,133 @@
+#include "swipebot_costmap_layers/semantic_costmap.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace swipebot_costmap_layers
+{
+void CostmapParams::validate() const
+{
+  auto fail = [](const std::string& what) { throw std::invalid_argument("costmap parameter " + what); };
+  if (!(resolution > 0.0))
+  {
+    fail("resolution must be > 0");
+  }
+  if (!(size_x_m >= resolution && size_y_m >= resolution))
+  {
+    fail("size_x / size_y must be at least one cell");
+  }
+  if (size_x_m / resolution * size_y_m / resolution > 1e8)
+  {
+    fail("size_x * size_y / resolution^2 exceeds 1e8 cells");
+  }
+  if (!std::isfinite(origin_x) || !std::isfinite(origin_y))
+  {
+    fail("origin_x / origin_y must be finite");
+  }
+  if (!(robot_radius > 0.0))
+  {
+    fail("robot_radius must be > 0");
+  }
+  if (!(raytrace_range > 0.0 && obstacle_range > 0.0))
+  {
+    fail("raytrace_range and obstacle_range must be > 0");
+  }
+  if (max_pending_scans < 1)
+  {
+    fail("max_pending_scans must be >= 1");
+  }
+  cloud.validate();
+  tracker.validate();
+}
+
+SemanticCostmap::SemanticCostmap(const CostmapParams& params, swipebot_msgs::SemanticClasses classes)
+  : params_(params), classes_(std::move(classes))
+{
+  params_.validate();
+  const int sx = static_cast<int>(std::lround(params_.size_x_m / params_.resolution));
+  const int sy = static_cast<int>(std::lround(params_.size_y_m / params_.resolution));
+  layered_.resizeMap(sx, sy, params_.resolution, params_.origin_x, params_.origin_y);
+  layered_.world().classes = &classes_;
+  layered_.world().robot_radius = params_.robot_radius;
+  pipeline_.configure(params_.cloud, classes_);
+  tracker_.configure(params_.tracker, classes_);
+}
+
+void SemanticCostmap::addLayer(const std::shared_ptr<Layer>& layer, const std::string& name, const ParamReader& params)
+{
+  layer->initialize(&layered_, name, params);
+  layered_.addLayer(layer);
+}
+
+std::vector<Cluster> SemanticCostmap::addCloud(const CloudView& cloud, const Eigen::Isometry3f& cloud_to_map,
+                                               double stamp_s, CloudStats* stats)
+{
+  std::vector<Cluster> clusters = pipeline_.process(cloud, cloud_to_map, layered_.master(), layered_.world(), stats);
+  tracker_.update(clusters, stamp_s, layered_.master(), layered_.world());
+  return clusters;
+}
+
+void SemanticCostmap::addScan(const ScanInput& scan)
+{
+  WorldModel& world = layered_.world();
+  const CostmapGrid& grid = layered_.master();
+  ScanObservation obs;
+  obs.origin = Point2{ scan.sensor_x, scan.sensor_y };
+  obs.ends.reserve(scan.ranges.size());
+  obs.hit.reserve(scan.ranges.size());
+  int oi, oj;
+  const bool origin_in = grid.worldToMap(scan.sensor_x, scan.sensor_y, oi, oj);
+  const int max_cells = static_cast<int>(std::ceil(params_.raytrace_range / grid.resolution())) + 2;
+  const std::uint32_t epoch = world.epoch;
+  for (std::size_t k = 0; k < scan.ranges.size(); ++k)
+  {
+    const float r = scan.ranges[k];
+    if (std::isnan(r) || r < scan.range_min)
+    {
+      continue;  // no information (REP-117: NaN / below range_min)
+    }
+    const bool returned = std::isfinite(r) && r <= scan.range_max && r <= params_.obstacle_range;
+    const double reach = std::min<double>(std::isfinite(r) ? r : params_.raytrace_range, params_.raytrace_range);
+    const double a = scan.sensor_yaw + scan.angle_min + k * scan.angle_increment;
+    const double ex = scan.sensor_x + reach * std::cos(a);
+    const double ey = scan.sensor_y + reach * std::sin(a);
+    obs.ends.push_back(Point2{ ex, ey });
+    obs.hit.push_back(returned && r <= params_.raytrace_range ? 1 : 0);
+    if (!origin_in)
+    {
+      continue;
+    }
+    int ei, ej;
+    grid.worldToMap(ex, ey, ei, ej);
+    raytraceLine(grid, oi, oj, ei, ej, max_cells, [&](int i, int j) { world.free_epoch[grid.index(i, j)] = epoch; });
+  }
+  world.pending_scans.push_back(std::move(obs));
+  while (world.pending_scans.size() > params_.max_pending_scans)
+  {
+    world.pending_scans.pop_front();
+  }
+}
+
+void SemanticCostmap::setRobotPose(double x, double y)
+{
+  layered_.world().robot = Point2{ x, y };
+  layered_.world().robot_valid = true;
+}
+
+void SemanticCostmap::update()
+{
+  const WorldModel& w = layered_.world();
+  layered_.updateMap(w.robot.x, w.robot.y);
+}
+
+void SemanticCostmap::clear()
+{
+  layered_.reset();
+}
+
+bool SemanticCostmap::setObjectState(std::uint32_t id, std::uint8_t state, std::string& message)
+{
+  return tracker_.setState(layered_.world(), id, state, message);
+}
+
+}  // namespace swipebot_costmap_layers

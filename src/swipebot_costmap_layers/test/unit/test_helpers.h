@@ -1,0 +1,80 @@
+// Shared fixtures of the core gtests: a SemanticCostmap with the five layers and synthetic scenes.
+#ifndef SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
+#define SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
+
+#include <memory>
+
+#include "../../bench/synthetic_scene.h"
+#include "swipebot_costmap_layers/inflation_layer.h"
+#include "swipebot_costmap_layers/object_layers.h"
+#include "swipebot_costmap_layers/semantic_costmap.h"
+#include "swipebot_costmap_layers/static_layer.h"
+
+namespace swipebot_costmap_layers
+{
+namespace test
+{
+inline swipebot_msgs::SemanticClasses classes()
+{
+  return swipebot_msgs::SemanticClasses::loadFile(SEMANTIC_CLASSES_YAML);
+}
+
+/// The default layer stack on the default 20 m x 20 m grid.
+struct Stack
+{
+  explicit Stack(const CostmapParams& p = CostmapParams()) : costmap(p, classes())
+  {
+    const MapParamReader none;
+    costmap.addLayer(static_layer, "static_layer", none);
+    costmap.addLayer(unmovable, "unmovable_layer", none);
+    costmap.addLayer(movable, "movable_layer", none);
+    costmap.addLayer(action, "action_cost_layer", none);
+    costmap.addLayer(inflation, "inflation_layer", none);
+  }
+  /// Renders the scene's camera view (320x240, like the system tests) and feeds it.
+  std::vector<Cluster> see(const synthetic::Scene& scene, CloudStats* stats = nullptr)
+  {
+    const synthetic::Camera cam = synthetic::scaled(synthetic::Camera(), 320, 240);
+    std::vector<std::uint8_t> data;
+    synthetic::renderCloud(scene, cam, data);
+    stamp += 0.1;
+    costmap.setRobotPose(scene.robot_x, scene.robot_y);
+    return costmap.addCloud(synthetic::viewOf(data), synthetic::cameraToMap(scene, cam).cast<float>(), stamp, stats);
+  }
+  void scan(const synthetic::Scene& scene)
+  {
+    costmap.setRobotPose(scene.robot_x, scene.robot_y);
+    costmap.addScan(synthetic::renderScan(scene));
+  }
+  std::uint8_t cost(double x, double y) const
+  {
+    int i, j;
+    costmap.master().worldToMap(x, y, i, j);
+    return costmap.master().cost(i, j);
+  }
+  std::uint32_t id(double x, double y) const
+  {
+    int i, j;
+    costmap.master().worldToMap(x, y, i, j);
+    return costmap.master().objectId(i, j);
+  }
+
+  SemanticCostmap costmap;
+  std::shared_ptr<StaticLayer> static_layer = std::make_shared<StaticLayer>();
+  std::shared_ptr<UnmovableLayer> unmovable = std::make_shared<UnmovableLayer>();
+  std::shared_ptr<MovableLayer> movable = std::make_shared<MovableLayer>();
+  std::shared_ptr<ActionCostLayer> action = std::make_shared<ActionCostLayer>();
+  std::shared_ptr<InflationLayer> inflation = std::make_shared<InflationLayer>();
+  double stamp{ 0.0 };
+};
+
+/// A box of the given class standing on the floor.
+inline synthetic::Box box(double x0, double y0, double x1, double y1, double h, std::uint32_t label = 1)
+{
+  return synthetic::Box{ { x0, y0, 0.0 }, { x1, y1, h }, label };
+}
+
+}  // namespace test
+}  // namespace swipebot_costmap_layers
+
+#endif  // SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H

@@ -1,0 +1,255 @@
+// Layers on the core (ROS-free): unknown obstacles, explanation by objects, too heavy, fragile
+// keep-out, inflation values, the robot's own footprint, ray-traced clearing, the static map.
+#include <cmath>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "test_helpers.h"
+
+using namespace swipebot_costmap_layers;
+using test::box;
+
+namespace
+{
+/// Writes fixed cells into the master grid (a stand-in for an obstacle source).
+class FixedCellsLayer : public Layer
+{
+public:
+  struct Cell
+  {
+    int i, j;
+    std::uint8_t cost;
+    std::uint32_t id;
+  };
+  std::vector<Cell> cells;
+  void updateBounds(double, double, Bounds& b) override
+  {
+    const CostmapGrid& m = layered_costmap_->master();
+    b.expand(m.originX(), m.originY(), m.originX() + m.sizeX() * m.resolution(),
+             m.originY() + m.sizeY() * m.resolution());
+  }
+  void updateCosts(CostmapGrid& master, const CellBounds&) override
+  {
+    for (const Cell& c : cells)
+    {
+      master.setCost(c.i, c.j, c.cost);
+      master.objectIds()[master.index(c.i, c.j)] = c.id;
+    }
+  }
+
+protected:
+  void onInitialize(const ParamReader&) override
+  {
+  }
+};
+
+synthetic::Box wall(double x0, double y0, double x1, double y1)
+{
+  return synthetic::Box{ { x0, y0, 0.0 }, { x1, y1, 1.0 }, 0 };
+}
+}  // namespace
+
+TEST(StaticLayer, UnknownLidarHitsAreLethalAndInflated)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { wall(3.01, -1.0, 3.1, 1.0) };
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_EQ(s.cost(3.02, 0.0), kLethalObstacle);
+  EXPECT_EQ(s.cost(2.82, 0.0), kInscribedInflatedObstacle);
+  EXPECT_EQ(s.cost(1.0, 0.0), kFreeSpace);
+  EXPECT_EQ(s.static_layer->grid()->cost(160, 200), kLethalObstacle);  // (3.02, 0.0) in /costmap/static
+}
+
+TEST(StaticLayer, LidarHitsOnARecognisedObjectAreExplained)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(2.3, -0.35, 2.8, 0.35, 0.45) };
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_EQ(s.cost(2.32, 0.0), kLethalObstacle) << "seen by the LIDAR only: an unknown obstacle";
+  s.see(scene);
+  s.scan(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_LT(s.cost(2.32, 0.0), kInscribedInflatedObstacle) << "the camera recognised it: movable";
+  EXPECT_GT(s.cost(2.32, 0.0), 0);
+  EXPECT_EQ(s.id(2.32, 0.0), s.costmap.objects()[0].id);
+  std::uint8_t highest = 0;
+  for (double x = 2.0; x < 2.9; x += 0.05)
+  {
+    for (double y = -0.6; y < 0.6; y += 0.05)
+    {
+      highest = std::max(highest, s.cost(x, y));
+    }
+  }
+  EXPECT_LE(highest, kMaxNonLethal) << "a movable object and its inflation are never 253/254";
+}
+
+TEST(ActionCostLayer, TooHeavyObjectBecomesLethalAndStaysSo)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const TrackedObject obj = s.costmap.objects()[0];
+  int i, j;
+  s.costmap.master().worldToMap(1.8, 0.0, i, j);
+  EXPECT_NEAR(s.action->grid()->pushCost(i, j), obj.push_cost_s, 1e-5);
+  EXPECT_NEAR(s.costmap.master().pushCost(i, j), obj.push_cost_s, 1e-5);
+  EXPECT_LT(s.cost(1.8, 0.0), kInscribedInflatedObstacle);
+  std::string msg;
+  EXPECT_FALSE(s.costmap.setObjectState(obj.id + 100, kStateTooHeavy, msg));
+  EXPECT_NE(msg.find("no tracked object"), std::string::npos);
+  EXPECT_FALSE(s.costmap.setObjectState(obj.id, 9, msg));
+  ASSERT_TRUE(s.costmap.setObjectState(obj.id, kStateTooHeavy, msg)) << msg;
+  s.costmap.update();
+  EXPECT_EQ(s.costmap.objects()[0].state, kStateTooHeavy);
+  EXPECT_EQ(s.cost(1.8, 0.0), kLethalObstacle);
+  EXPECT_EQ(s.action->grid()->cost(i, j), kLethalObstacle);
+  EXPECT_EQ(s.movable->grid()->objectId(i, j), 0u) << "no longer a movable cell";
+  EXPECT_EQ(s.cost(1.8, 0.3), kInscribedInflatedObstacle);
+  scene.boxes = { box(1.62, -0.2, 2.02, 0.2, 0.2) };  // seen again, slightly moved: same object
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].id, obj.id);
+  EXPECT_EQ(s.cost(1.85, 0.0), kLethalObstacle);
+}
+
+TEST(UnmovableLayer, FragileObjectGetsItsKeepOutMargin)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.1, 1.8, 0.1, 0.2, 4) };  // glass_vase: keep_out_m 0.3
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].state, kStateFragile);
+  EXPECT_EQ(s.cost(1.7, 0.0), kLethalObstacle);
+  EXPECT_EQ(s.cost(1.7, 0.33), kLethalObstacle) << "0.23 m from the vase: inside the keep-out margin";
+  int i, j;
+  s.costmap.master().worldToMap(1.7, 0.33, i, j);
+  EXPECT_EQ(s.unmovable->grid()->cost(i, j), kLethalObstacle);  // published on /costmap/unmovable
+  EXPECT_LT(s.cost(1.7, 0.75), kInscribedInflatedObstacle);
+}
+
+TEST(InflationLayer, ValuesMatchTheFormula)
+{
+  CostmapParams p;
+  SemanticCostmap cm(p, test::classes());
+  auto src = std::make_shared<FixedCellsLayer>();
+  src->cells = { { 100, 200, kLethalObstacle, 0 } };
+  cm.addLayer(src, "src", MapParamReader());
+  cm.addLayer(std::make_shared<InflationLayer>(), "inflation",
+              MapParamReader({ { "inflation_radius", "0.6" }, { "cost_scaling_factor", "10.0" } }));
+  cm.update();
+  const CostmapGrid& m = cm.master();
+  for (int k = 0; k <= 14; ++k)
+  {
+    const double d = k * 0.05;
+    const std::uint8_t expected = d <= 0.6 ? inflationCost(d, 0.25, 10.0) : 0;
+    EXPECT_EQ(m.cost(100 + k, 200), expected) << "d = " << d;
+    EXPECT_EQ(m.cost(100, 200 - k), expected) << "d = " << d;
+  }
+  EXPECT_EQ(m.cost(103, 204), inflationCost(0.25, 0.25, 10.0));  // 3-4-5: 0.25 m
+}
+
+TEST(InflationLayer, MovableObjectsInflateByTheirCostNeverLethal)
+{
+  CostmapParams p;
+  SemanticCostmap cm(p, test::classes());
+  auto src = std::make_shared<FixedCellsLayer>();
+  for (int di = -1; di <= 1; ++di)
+  {
+    for (int dj = -1; dj <= 1; ++dj)
+    {
+      src->cells.push_back({ 100 + di, 200 + dj, 120, 7 });
+    }
+  }
+  cm.addLayer(src, "src", MapParamReader());
+  cm.addLayer(std::make_shared<InflationLayer>(), "inflation", MapParamReader());
+  cm.update();
+  const CostmapGrid& m = cm.master();
+  EXPECT_EQ(m.cost(100, 200), 120);
+  EXPECT_EQ(m.cost(106, 200), 120);  // 0.25 m from the object's edge cell: the push is still needed
+  EXPECT_EQ(m.cost(109, 200), movableInflationCost(0.40, 0.25, 10.0, 120));
+  EXPECT_EQ(m.objectId(106, 200), 0u);
+  for (std::uint8_t c : m.costs())
+  {
+    EXPECT_LE(c, kMaxNonLethal);
+  }
+}
+
+TEST(StaticLayer, RobotFootprintIsNeverAnObstacle)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { wall(-0.05, 0.2, 0.05, 0.24), wall(3.01, -1.0, 3.1, 1.0) };
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_EQ(s.cost(3.02, 0.0), kLethalObstacle);
+  EXPECT_NE(s.cost(0.0, 0.22), kLethalObstacle);
+  EXPECT_EQ(s.cost(0.0, 0.0), kFreeSpace);
+}
+
+TEST(StaticLayer, RayTracingClearsAnObstacleThatLeft)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { wall(3.01, -1.0, 3.1, 1.0), wall(5.01, -1.0, 5.1, 1.0) };
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_EQ(s.cost(3.02, 0.0), kLethalObstacle);
+  scene.boxes = { wall(5.01, -1.0, 5.1, 1.0) };
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_EQ(s.cost(3.02, 0.0), kFreeSpace);
+  EXPECT_EQ(s.cost(5.02, 0.0), kLethalObstacle);
+}
+
+TEST(StaticLayer, LoadsAStaticMap)
+{
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream pgm(dir + "/sb_static.pgm", std::ios::binary);
+    pgm << "P2\n2 1\n255\n0 254\n";
+    std::ofstream yaml(dir + "/sb_static.yaml");
+    yaml << "image: sb_static.pgm\nresolution: 1.0\norigin: [4.0, 4.0, 0.0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  }
+  CostmapParams p;
+  SemanticCostmap cm(p, test::classes());
+  auto layer = std::make_shared<StaticLayer>();
+  cm.addLayer(layer, "static_layer", MapParamReader({ { "static_map", dir + "/sb_static.yaml" } }));
+  cm.update();
+  int i, j;
+  cm.master().worldToMap(4.5, 4.5, i, j);
+  EXPECT_EQ(cm.master().cost(i, j), kLethalObstacle);
+  cm.master().worldToMap(5.5, 4.5, i, j);
+  EXPECT_EQ(cm.master().cost(i, j), kFreeSpace);
+  EXPECT_THROW(
+      cm.addLayer(std::make_shared<StaticLayer>(), "bad", MapParamReader({ { "static_map", dir + "/no.yaml" } })),
+      std::runtime_error);
+}
+
+TEST(SemanticCostmap, ClearForgetsEverything)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2), wall(3.01, -1.0, 3.1, 1.0) };
+  s.see(scene);
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_FALSE(s.costmap.objects().empty());
+  EXPECT_EQ(s.cost(3.02, 0.0), kLethalObstacle);
+  s.costmap.clear();
+  s.costmap.update();
+  EXPECT_TRUE(s.costmap.objects().empty());
+  EXPECT_EQ(s.cost(3.02, 0.0), kFreeSpace);
+}

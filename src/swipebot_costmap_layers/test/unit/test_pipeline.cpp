@@ -1,0 +1,245 @@
+// Cloud pipeline and tracker on synthetic labelled clouds (ROS-free).
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_helpers.h"
+
+using namespace swipebot_costmap_layers;
+using test::box;
+
+namespace
+{
+/// Appends `n` points of `label` at map point p (as optical-frame points of the given camera pose).
+void appendPoints(std::vector<std::uint8_t>& data, const Eigen::Isometry3d& cam_to_map, const Eigen::Vector3d& p,
+                  std::uint32_t label, int n)
+{
+  const Eigen::Vector3f q = (cam_to_map.inverse() * p).cast<float>();
+  const float conf = 1.0f;
+  for (int k = 0; k < n; ++k)
+  {
+    std::uint8_t rec[20];
+    std::memcpy(rec, &q.x(), 4);
+    std::memcpy(rec + 4, &q.y(), 4);
+    std::memcpy(rec + 8, &q.z(), 4);
+    std::memcpy(rec + 12, &label, 4);
+    std::memcpy(rec + 16, &conf, 4);
+    data.insert(data.end(), rec, rec + 20);
+  }
+}
+
+double maxX(const Polygon& p)
+{
+  double m = -1e9;
+  for (const Point2& v : p)
+  {
+    m = std::max(m, v.x);
+  }
+  return m;
+}
+
+double maxY(const Polygon& p)
+{
+  double m = -1e9;
+  for (const Point2& v : p)
+  {
+    m = std::max(m, v.y);
+  }
+  return m;
+}
+}  // namespace
+
+TEST(CloudPipeline, BoxProjectsToItsCellsWithItsId)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  CloudStats stats;
+  s.see(scene, &stats);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const TrackedObject& o = s.costmap.objects()[0];
+  EXPECT_EQ(o.class_name, "box");
+  EXPECT_NE(o.id, 0u);
+  EXPECT_NEAR(o.centroid.x, 1.8, 0.04);
+  EXPECT_NEAR(o.centroid.y, 0.0, 0.04);
+  EXPECT_NEAR(o.area_m2, 0.16, 0.03);
+  EXPECT_NEAR(o.push_cost_s, 2.0 + 12.0 * o.area_m2, 1e-9);  // the class's push-cost model
+  for (double x : { 1.63, 1.8, 1.97 })
+  {
+    for (double y : { -0.17, 0.0, 0.17 })
+    {
+      EXPECT_EQ(s.id(x, y), o.id) << x << ", " << y;
+      EXPECT_GT(s.cost(x, y), 0) << x << ", " << y;
+      EXPECT_LT(s.cost(x, y), kInscribedInflatedObstacle) << "movable cells are never lethal";
+    }
+  }
+  EXPECT_EQ(s.id(1.8, 0.5), 0u);
+  EXPECT_EQ(s.id(1.5, 0.0), 0u);
+  EXPECT_EQ(s.id(2.1, 0.0), 0u);
+  EXPECT_GT(stats.floor, 0u);
+  EXPECT_EQ(stats.unknown_label, 0u);
+}
+
+TEST(CloudPipeline, SorRemovesOutliersAndKeepsTheBox)
+{
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  const synthetic::Camera cam = synthetic::scaled(synthetic::Camera(), 320, 240);
+  std::vector<std::uint8_t> data;
+  synthetic::renderCloud(scene, cam, data);
+  const Eigen::Isometry3d to_map = synthetic::cameraToMap(scene, cam);
+  // Isolated outliers (depth noise) 8 to 20 cm off the box's faces: within the clustering
+  // distance of the box, so without SOR they join it and grow its footprint.
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> off(0.08, 0.2), along(-0.2, 0.2), uz(0.05, 0.3);
+  for (int k = 0; k < 24; ++k)
+  {
+    const double o = off(rng);
+    const double a = along(rng);
+    const double z = uz(rng);
+    const Eigen::Vector3d p = k % 3 == 0   ? Eigen::Vector3d(2.0 + o, a, z)
+                              : k % 3 == 1 ? Eigen::Vector3d(1.8 + a, 0.2 + o, z)
+                                           : Eigen::Vector3d(1.8 + a, -0.2 - o, z);
+    appendPoints(data, to_map, p, 1, 1);
+  }
+  auto run = [&](int mean_k)
+  {
+    CostmapParams p;
+    p.cloud.sor_mean_k = mean_k;
+    CloudPipeline pipeline;
+    const auto cls = test::classes();
+    pipeline.configure(p.cloud, cls);
+    LayeredCostmap lc;
+    lc.resizeMap(400, 400, 0.05, -5.0, -10.0);
+    CloudStats stats;
+    auto clusters = pipeline.process(synthetic::viewOf(data), to_map.cast<float>(), lc.master(), lc.world(), &stats);
+    return std::make_pair(clusters, stats);
+  };
+  const auto with_sor = run(8);
+  ASSERT_EQ(with_sor.first.size(), 1u);
+  EXPECT_LT(with_sor.second.voxels_after_sor, with_sor.second.voxels);
+  EXPECT_NEAR(maxX(with_sor.first[0].hull), 2.0, 0.03) << "outliers must not grow the footprint";
+  EXPECT_NEAR(maxY(with_sor.first[0].hull), 0.2, 0.03);
+  EXPECT_NEAR(with_sor.first[0].area_m2, 0.16, 0.03);
+  const auto without = run(0);
+  ASSERT_GE(without.first.size(), 1u);
+  EXPECT_GT(std::max(maxX(without.first[0].hull) - 2.0, maxY(without.first[0].hull) - 0.2), 0.07)
+      << "control: without SOR the outliers join the box";
+}
+
+TEST(CloudPipeline, TwoBoxesHalfAMetreApartAreTwoObjects)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.65, 2.0, -0.25, 0.2), box(1.6, 0.25, 2.0, 0.65, 0.2) };
+  const auto clusters = s.see(scene);
+  EXPECT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(s.costmap.objects().size(), 2u);
+  test::Stack one;
+  synthetic::Scene single;
+  single.boxes = { box(1.5, -0.3, 2.1, 0.3, 0.2) };
+  EXPECT_EQ(one.see(single).size(), 1u);
+  EXPECT_EQ(one.costmap.objects().size(), 1u);
+}
+
+TEST(CloudPipeline, BadInputIsCountedNotFatal)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  const synthetic::Camera cam = synthetic::scaled(synthetic::Camera(), 160, 120);
+  std::vector<std::uint8_t> data;
+  synthetic::renderCloud(scene, cam, data);
+  const Eigen::Isometry3d to_map = synthetic::cameraToMap(scene, cam);
+  appendPoints(data, to_map, Eigen::Vector3d(1.8, 0.0, 0.1), 77, 10);  // unknown label
+  const float nan = std::nanf("");
+  std::uint8_t rec[20] = {};
+  std::memcpy(rec, &nan, 4);
+  data.insert(data.end(), rec, rec + 20);
+  CloudStats stats;
+  s.costmap.addCloud(synthetic::viewOf(data), to_map.cast<float>(), 1.0, &stats);
+  EXPECT_EQ(stats.unknown_label, 10u);
+  EXPECT_EQ(stats.invalid, 1u);
+  EXPECT_EQ(s.costmap.objects().size(), 1u);
+  CloudView no_label = synthetic::viewOf(data);
+  no_label.label_offset = -1;
+  EXPECT_NE(no_label.check().find("label"), std::string::npos);
+  EXPECT_THROW(s.costmap.addCloud(no_label, to_map.cast<float>(), 2.0), std::invalid_argument);
+  EXPECT_EQ(s.costmap.objects().size(), 1u);
+}
+
+TEST(Tracker, MovedFiveCentimetresKeepsIdAndOldCellsClear)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const std::uint32_t id = s.costmap.objects()[0].id;
+  EXPECT_EQ(s.id(1.61, 0.0), id);
+  scene.boxes = { box(1.65, -0.2, 2.05, 0.2, 0.2) };  // pushed 5 cm
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].id, id);
+  EXPECT_NEAR(s.costmap.objects()[0].centroid.x, 1.85, 0.04);
+  EXPECT_EQ(s.id(1.61, 0.0), 0u) << "the old cells clear";
+  EXPECT_EQ(s.id(2.03, 0.0), id);
+}
+
+TEST(Tracker, UnseenObjectsStayUntilTheirCellsAreSeenFree)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  s.see(scene);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const std::uint32_t id = s.costmap.objects()[0].id;
+  synthetic::Scene away = scene;
+  away.robot_yaw = M_PI;  // the camera looks the other way: out of view is not gone
+  s.see(away);
+  s.see(away);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].id, id);
+  synthetic::Scene gone;  // the box was taken away; the camera sees floor where it stood
+  s.see(gone);
+  EXPECT_TRUE(s.costmap.objects().empty());
+}
+
+TEST(Tracker, PartialViewKeepsTheObjectExtent)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  s.see(scene);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const double area = s.costmap.objects()[0].area_m2;
+  // The robot drives up close: the camera sees only the box's near part.
+  synthetic::Scene close = scene;
+  close.robot_x = 1.35;
+  s.see(close);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_GT(s.costmap.objects()[0].area_m2, 0.8 * area);
+}
+
+TEST(CloudPipeline, TallObjectSeenFromTheFrontGetsTheMinimumDepth)
+{
+  // 0.45 m tall (the sim's boxes) 2 m ahead: the camera, 0.5 m up and pitched 30 degrees down,
+  // sees the lower front face only; the footprint is extended away from the camera to 0.3 m.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(2.3, -0.35, 2.8, 0.35, 0.45) };
+  const auto clusters = s.see(scene);
+  ASSERT_EQ(clusters.size(), 1u);
+  double min_x = 1e9;
+  for (const Point2& v : clusters[0].hull)
+  {
+    min_x = std::min(min_x, v.x);
+  }
+  EXPECT_NEAR(min_x, 2.3, 0.03);
+  EXPECT_NEAR(maxX(clusters[0].hull), 2.6, 0.05);
+}
