@@ -50,17 +50,18 @@ add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 add_executable(planner_node src/planner_node.cpp)
 target_link_libraries(planner_node ${PROJECT_NAME}_ros)
 
-# Benchmark (make bench): A* on .npy factor grids, replan, controller cycle. Lands in lib/swipebot_planner/.
-add_executable(bench_planner bench/bench_planner.cpp)
-target_link_libraries(bench_planner ${PROJECT_NAME}_core)
-target_compile_options(bench_planner PRIVATE -O3)
+# Timing helper of bench/bench_astar.py (make bench): A* on .npy factor grids, replan, controller cycle.
+# Not named bench_* on purpose: it needs arguments, the Python benchmark drives it next to its peers.
+add_executable(planner_bench_runner bench/planner_bench_runner.cpp)
+target_link_libraries(planner_bench_runner ${PROJECT_NAME}_core)
+target_compile_options(planner_bench_runner PRIVATE -O3)
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS bench_planner planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS planner_bench_runner planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -10,15 +10,6 @@ namespace
 {
 constexpr float kSqrt2 = 1.41421356f;
 
-/** Heap order: smallest f first; on equal f the deeper entry (larger g) first, which cuts ties short. */
-struct LowerPriority
-{
-  template <typename E>
-  bool operator()(const E& a, const E& b) const
-  {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
-  }
-};
 }  // namespace
 
 const char* toString(PlanStatus status)
@@ -112,36 +103,20 @@ float AStarPlanner::heuristic(const SearchGrid& grid, int idx, int start) const
 
 void AStarPlanner::beginSearch(const SearchGrid& grid, int goal)
 {
-  const size_t n = grid.factor.size();
-  if (g_.size() != n)
-  {
-    g_.assign(n, 0.0f);
-    next_.assign(n, -1);
-    stamp_.assign(n, 0);
-    closed_.assign(n, 0);
-    generation_ = 0;
-  }
-  if (++generation_ == 0)  // wrapped: clear the stamps once every 2^32 searches
-  {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
-    generation_ = 1;
-  }
-  heap_.clear();
-  stamp_[goal] = generation_;
+  g_.assign(grid.factor.size(), kBlocked);
+  work_ = grid.factor;
+  open_.clear();
   g_[goal] = 0.0f;
-  next_[goal] = -1;
-  heap_.push_back(HeapEntry{ 0.0f, 0.0f, goal });
+  open_.push(0, goal);
   cached_goal_ = goal;
 }
 
 void AStarPlanner::rekey(const SearchGrid& grid, int start)
 {
-  for (HeapEntry& e : heap_)
+  for (const RadixHeap::Item& e : open_.drain())
   {
-    e.f = e.g + heuristic(grid, e.idx, start);
+    open_.push(RadixHeap::keyOf(g_[e.idx] + heuristic(grid, e.idx, start)), e.idx);
   }
-  std::make_heap(heap_.begin(), heap_.end(), LowerPriority());
 }
 
 template <StepCost M>
@@ -149,24 +124,25 @@ PlanStatus AStarPlanner::search(const SearchGrid& grid, int start, const CancelC
 {
   const int s = grid.stride;
   const int offsets[8] = { 1, -1, s, -s, s + 1, s - 1, -s + 1, -s - 1 };
-  const float* factor = grid.factor.data();
+  const int step_x[8] = { 1, -1, 0, 0, 1, -1, 1, -1 };
+  const int step_y[8] = { 0, 0, 1, -1, 1, 1, -1, -1 };
+  float* work = work_.data();
+  float* g = g_.data();
   const uint16_t* zone = grid.zone.data();
   const float* charge = grid.zone_charge.data();
-  const uint32_t gen = generation_;
   const int sx = start % s, sy = start / s;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.timeout);
   size_t count = 0;
-  while (!heap_.empty())
+  while (!open_.empty())
   {
-    std::pop_heap(heap_.begin(), heap_.end(), LowerPriority());
-    const HeapEntry e = heap_.back();
-    heap_.pop_back();
+    const RadixHeap::Item e = open_.pop();
     const int v = e.idx;
-    if (closed_[v] == gen || e.g > g_[v])
+    const float fv = work[v];
+    if (!(fv < kBlocked))
     {
-      continue;
+      continue;  // closed already: the first pop of a cell carries its best g (a better g has a smaller key)
     }
-    closed_[v] = gen;
+    work[v] = kBlocked;  // closed
     ++count;
     if (v == start)
     {
@@ -186,17 +162,18 @@ PlanStatus AStarPlanner::search(const SearchGrid& grid, int start, const CancelC
         return PlanStatus::kTimeout;
       }
     }
-    const float gv = e.g;
-    const float fv = factor[v];
+    const float gv = g[v];
+    const int vx = v % s - sx, vy = v / s - sy;  // v relative to the start
     const uint16_t zv = zone[v];
     const float zone_charge = charge[zv];
+    // Predecessors u of v (the search runs backwards): the step u -> v is priced.
     for (int d = 0; d < 8; ++d)
     {
       const int u = v + offsets[d];
-      const float fu = factor[u];
-      if (!(fu < kBlocked) || closed_[u] == gen)
+      const float fu = work[u];
+      if (!(fu < kBlocked))
       {
-        continue;
+        continue;  // blocked or closed
       }
       const bool diagonal = d >= 4;
       float cost;
@@ -217,22 +194,59 @@ PlanStatus AStarPlanner::search(const SearchGrid& grid, int start, const CancelC
         cost += zone_charge;
       }
       const float ng = gv + cost;
-      if (stamp_[u] != gen || ng < g_[u])
+      if (ng < g[u])
       {
-        stamp_[u] = gen;
-        g_[u] = ng;
-        next_[u] = v;
-        const int dx = std::abs(u % s - sx), dy = std::abs(u / s - sy);
+        g[u] = ng;
+        const int dx = std::abs(vx + step_x[d]), dy = std::abs(vy + step_y[d]);
         const int lo = std::min(dx, dy), hi = std::max(dx, dy);
         const float h = M == StepCost::kTarget ? static_cast<float>(hi)
                                                : static_cast<float>(hi - lo) + kSqrt2 * static_cast<float>(lo);
-        heap_.push_back(HeapEntry{ ng + h, ng, u });
-        std::push_heap(heap_.begin(), heap_.end(), LowerPriority());
+        open_.push(RadixHeap::keyOf(ng + h), u);
       }
     }
   }
   *expansions += count;
   return PlanStatus::kNoPath;
+}
+
+void AStarPlanner::tracePath(const SearchGrid& grid, int start, PlanResult* result) const
+{
+  const int s = grid.stride;
+  const int offsets[8] = { 1, -1, s, -s, s + 1, s - 1, -s + 1, -s - 1 };
+  uint16_t zone = grid.zone[start];
+  int idx = start;
+  result->cells.push_back(grid.cellOf(idx));
+  while (idx != cached_goal_)
+  {
+    int best = -1;
+    float best_cost = kBlocked;
+    for (int d = 0; d < 8; ++d)
+    {
+      const int v = idx + offsets[d];
+      if (!isClosed(v))
+      {
+        continue;
+      }
+      const float c = g_[v] + stepCost(grid, params_.step_cost, idx, v, d >= 4);
+      if (c < best_cost)
+      {
+        best_cost = c;
+        best = v;
+      }
+    }
+    if (best < 0 || !(g_[best] < g_[idx]))
+    {
+      break;  // cannot happen for a closed start (every step descends by >= 1)
+    }
+    idx = best;
+    result->cells.push_back(grid.cellOf(idx));
+    const uint16_t z = grid.zone[idx];
+    if (z != 0 && z != zone)
+    {
+      result->objects.push_back(grid.zone_object[z]);
+    }
+    zone = z;
+  }
 }
 
 bool AStarPlanner::findEscape(const SearchGrid& grid, const Cell& from, double radius, Cell* out) const
@@ -313,12 +327,12 @@ PlanResult AStarPlanner::plan(const SearchGrid& grid, const Cell& start_in, cons
   const bool same = cached_version_ != 0 && cached_version_ == grid.version && cached_goal_ == g &&
                     cached_grid_ == static_cast<const void*>(&grid) && g_.size() == grid.factor.size();
   PlanStatus status;
-  if (same && closed_[s] == generation_)
+  if (same && isClosed(s))
   {
     status = PlanStatus::kSuccess;
     result.reused = true;
   }
-  else if (same && !heap_.empty())
+  else if (same && !open_.empty())
   {
     rekey(grid, s);
     status = PlanStatus::kNoPath;  // replaced below
@@ -350,7 +364,6 @@ PlanResult AStarPlanner::plan(const SearchGrid& grid, const Cell& start_in, cons
   {
     cached_version_ = grid.version;
     cached_grid_ = &grid;
-    cached_start_ = s;
   }
   result.status = status;
   if (status != PlanStatus::kSuccess)
@@ -358,17 +371,7 @@ PlanResult AStarPlanner::plan(const SearchGrid& grid, const Cell& start_in, cons
     return result;
   }
   result.cost = static_cast<double>(g_[s]) * grid.resolution;
-  uint16_t zone = 0;
-  for (int idx = s; idx >= 0; idx = next_[idx])
-  {
-    result.cells.push_back(grid.cellOf(idx));
-    const uint16_t z = grid.zone[idx];
-    if (z != 0 && z != zone && idx != s)
-    {
-      result.objects.push_back(grid.zone_object[z]);
-    }
-    zone = z;
-  }
+  tracePath(grid, s, &result);
   return result;
 }
 

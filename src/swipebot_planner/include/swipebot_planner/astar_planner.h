@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "swipebot_planner/radix_heap.h"
 #include "swipebot_planner/search_grid.h"
 
 namespace swipebot_planner
@@ -89,30 +90,28 @@ public:
   static float stepCost(const SearchGrid& grid, StepCost model, int u, int v, bool diagonal);
 
 private:
-  struct HeapEntry
-  {
-    float f;
-    float g;
-    int idx;
-  };
   template <StepCost M>
   PlanStatus search(const SearchGrid& grid, int start, const CancelChecker& cancel, size_t* expansions);
   bool findEscape(const SearchGrid& grid, const Cell& from, double radius, Cell* out) const;
   void beginSearch(const SearchGrid& grid, int goal);
   void rekey(const SearchGrid& grid, int start);
   float heuristic(const SearchGrid& grid, int idx, int start) const;
+  /** Closed cells hold their exact cost-to-goal; blocked cells never get a finite g. */
+  bool isClosed(int idx) const
+  {
+    return g_[idx] < kBlocked && !(work_[idx] < kBlocked);
+  }
+  /** Start -> goal by descending the closed cells' cost-to-goal (no parent pointers are stored). */
+  void tracePath(const SearchGrid& grid, int start, PlanResult* result) const;
 
   AStarParams params_;
-  // Search state, indexed like the padded grid; a cell's entries are valid when stamp_[idx] == generation_.
+  // Search state, indexed like the padded grid: g_ = cost-to-goal (infinite = not reached); work_ = the grid's
+  // step factors with closed cells set to infinity, so one load tells "blocked or closed" in the inner loop.
   std::vector<float> g_;
-  std::vector<int> next_;  // successor towards the goal
-  std::vector<uint32_t> stamp_;
-  std::vector<uint8_t> closed_;
-  std::vector<HeapEntry> heap_;
-  uint32_t generation_ = 0;
+  std::vector<float> work_;
+  RadixHeap open_;
   uint64_t cached_version_ = 0;  // 0 = no reusable search
   int cached_goal_ = -1;
-  int cached_start_ = -1;
   const void* cached_grid_ = nullptr;
 };
 

@@ -1,14 +1,14 @@
-// bench_planner: times the planner core for bench/bench_astar.py (which runs the peers in the same run).
-//   bench_planner astar GRID.npy MODEL REPEATS SX SY GX GY [SX SY GX GY ...]
+// planner_bench_runner: times the planner core for bench/bench_astar.py (which runs the peers in the same run).
+//   planner_bench_runner astar GRID.npy MODEL REPEATS SX SY GX GY [SX SY GX GY ...]
 //       GRID: float32 C-order (rows = y) step factors >= 1, inf = blocked; MODEL: octile | target | mean.
 //       Prints one line per query: "query <i> status <s> cost <cells> median_ms <t> expansions <n>".
-//   bench_planner replan GRID.npy REPEATS SX SY GX GY
+//   planner_bench_runner replan GRID.npy REPEATS SX SY GX GY
 //       Plans once, then replans from a point further along the path on the unchanged grid (the robot
 //       moved on): "replan median_ms <t> reused <0|1> cost_equal <0|1>".
-//   bench_planner controller REPEATS
-//       One pure-pursuit + push-supervisor cycle on a 10 m path: "controller median_us <t>".
+//   Times are CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID).
+//   planner_bench_runner controller REPEATS
+//       Pure-pursuit + push-supervisor cycles on a 10 m path: "controller mean_us <t>".
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,12 +18,13 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "swipebot_planner/astar_planner.h"
 #include "swipebot_planner/pure_pursuit.h"
 #include "swipebot_planner/push_supervisor.h"
 
 using namespace swipebot_planner;
-using Clock = std::chrono::steady_clock;
 
 namespace
 {
@@ -80,12 +81,20 @@ double median(std::vector<double> v)
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+/** CPU time of this thread (ms): on a shared, loaded machine wall time mostly measures the neighbours. */
+double threadMs()
+{
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 template <typename Fn>
 double timeMs(Fn fn)
 {
-  const auto t0 = Clock::now();
+  const double t0 = threadMs();
   fn();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return threadMs() - t0;
 }
 
 int astar(int argc, char** argv)
@@ -157,6 +166,7 @@ int replan(int argc, char** argv)
 
 int controller(int argc, char** argv)
 {
+  // Mean over a batch of cycles (a per-cycle clock read would cost more than the cycle).
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 10000;
   Path path;
   for (int i = 0; i <= 200; ++i)
@@ -166,32 +176,35 @@ int controller(int argc, char** argv)
   PurePursuit pursuit;
   pursuit.setPath(path);
   PushSupervisor supervisor;
-  std::vector<double> times;
   Pose2D pose{ 0.0, 0.0, 0.4 };
-  for (int k = 0; k < repeats; ++k)
-  {
-    Observation obs;
-    obs.now = 0.05 * k;
-    obs.has_goal = obs.has_path = obs.currents_valid = true;
-    obs.path_object = 3;
-    obs.current = 2.0 + (k % 7);
-    obs.current_limit = 8.0;
-    obs.position = Eigen::Vector2d(pose.x, pose.y);
-    const auto t0 = Clock::now();
-    const Decision d = supervisor.update(obs);
-    const PursuitCommand c = pursuit.compute(
-        pose, 0.05, [](const Eigen::Vector2d& p) { return p.x() > 4.0; }, d.pushing ? 0.12 : 0.5);
-    times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    pose.x += c.cmd.linear * 0.05 * std::cos(pose.yaw);
-    pose.y += c.cmd.linear * 0.05 * std::sin(pose.yaw);
-    pose.yaw += c.cmd.angular * 0.05;
-    if (k % 400 == 399)
-    {
-      pose = Pose2D{ 0.0, 0.0, 0.4 };
-      pursuit.setPath(path);
-    }
-  }
-  std::printf("controller median_us %.3f\n", median(times));
+  double checksum = 0.0;
+  const double total_ms = timeMs(
+      [&]
+      {
+        for (int k = 0; k < repeats; ++k)
+        {
+          Observation obs;
+          obs.now = 0.05 * k;
+          obs.has_goal = obs.has_path = obs.currents_valid = true;
+          obs.path_object = 3;
+          obs.current = 2.0 + (k % 7);
+          obs.current_limit = 8.0;
+          obs.position = Eigen::Vector2d(pose.x, pose.y);
+          const Decision d = supervisor.update(obs);
+          const PursuitCommand c = pursuit.compute(
+              pose, 0.05, [](const Eigen::Vector2d& p) { return p.x() > 4.0; }, d.pushing ? 0.12 : 0.5);
+          pose.x += c.cmd.linear * 0.05 * std::cos(pose.yaw);
+          pose.y += c.cmd.linear * 0.05 * std::sin(pose.yaw);
+          pose.yaw += c.cmd.angular * 0.05;
+          checksum += c.cmd.angular;
+          if (k % 400 == 399)
+          {
+            pose = Pose2D{ 0.0, 0.0, 0.4 };
+            pursuit.setPath(path);
+          }
+        }
+      });
+  std::printf("controller mean_us %.3f (checksum %.3f)\n", 1e3 * total_ms / repeats, checksum);
   return 0;
 }
 }  // namespace
@@ -211,6 +224,6 @@ int main(int argc, char** argv)
   {
     return controller(argc, argv);
   }
-  std::cerr << "usage: bench_planner astar|replan|controller ... (see the source header)\n";
+  std::cerr << "usage: planner_bench_runner astar|replan|controller ... (see the source header)\n";
   return 2;
 }
