@@ -5,6 +5,7 @@ scenario: paper_1          # shipped scenario name, path to a YAML file, or "ran
 seed: 0                    # appearance and sensor-noise seed
 real_time_factor: 1.0      # 1.0 = wall clock; 2.0 = twice as fast; 0 = as fast as possible
 gui: false                 # pybullet GUI window (needs a display); also the --gui argument
+camera_workers: 2          # processes rendering the camera in parallel with physics (0 = render in the main loop)
 publish_labels: true       # publish /camera/ground_truth/labels (costs one LUT per frame, no extra render)
 physics_rate_hz: 200.0     # physics steps per simulated second; /clock is published every step
 odom_rate_hz: 50.0         # /odom, odom->base_link and map->odom TF, /joint_states, /wheel_currents, /sim/contacts

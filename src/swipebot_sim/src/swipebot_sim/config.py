@@ -20,12 +20,15 @@ class NodeParams:
     seed: int = 0
     real_time_factor: float = 1.0
     publish_labels: bool = True
+    camera_workers: int = 2
     world: WorldParams = dataclasses.field(default_factory=WorldParams)
 
     def validate(self) -> None:
         rtf = self.real_time_factor
         if isinstance(rtf, bool) or not isinstance(rtf, (int, float)) or not math.isfinite(rtf) or rtf < 0:
             raise ValueError("real_time_factor: expected a number >= 0 (0 = as fast as possible), got %r" % (rtf,))
+        if isinstance(self.camera_workers, bool) or not isinstance(self.camera_workers, int) or self.camera_workers < 0:
+            raise ValueError("camera_workers: expected an integer >= 0, got %r" % (self.camera_workers,))
         self.world.validate()
 
 

@@ -178,21 +178,40 @@ def build_object(client: int, spec: ObjectSpec) -> Body:
     )
 
 
+def _tiles(length: float, tile: float) -> list[tuple[float, float]]:
+    """(centre offset, half length) of the segments that split [-length/2, length/2] into tiles."""
+    n = max(1, math.ceil(length / tile - 1e-9))
+    half = length / n / 2
+    return [(-length / 2 + (2 * i + 1) * half, half) for i in range(n)]
+
+
+# TinyRenderer's cost grows with triangles that reach behind the camera: large walls and the floor
+# are drawn as tiles of about this size. pybullet keeps at most MAX_VISUAL_SHAPES per visual array.
+VISUAL_TILE_M = 1.0
+MAX_VISUAL_SHAPES = 16
+
+
 def build_wall(client: int, wall: Wall) -> Body:
-    parts = [_Part("box", (wall.length / 2, wall.thickness / 2, wall.height / 2), (0, 0, 0), "wall")]
+    parts = [_Part("box", (wall.length / 2, wall.thickness / 2, wall.height / 2), (0, 0, 0), "wall", visual=False)]
+    tile = max(VISUAL_TILE_M, wall.length / MAX_VISUAL_SHAPES)
+    for x, half in _tiles(wall.length, tile):
+        parts.append(_Part("box", (half, wall.thickness / 2, wall.height / 2), (x, 0, 0), "wall", collide=False))
     return _make(client, "wall", parts, 0.0, (wall.x, wall.y, wall.height / 2), wall.yaw, 0.5)
 
 
-def build_floor(client: int, extent: tuple[float, float, float, float], friction: float = 1.0) -> Body:
-    """A static plane (collision) with a visible slab (top at z = 0) over the scenario's extent."""
+def build_floor(client: int, extent: tuple[float, float, float, float], friction: float = 1.0) -> list[Body]:
+    """A static plane (collision, in the first body) and visible tiled slabs (top at z = 0) over the
+    scenario's extent: one body per row of at most MAX_VISUAL_SHAPES tiles."""
     x0, x1, y0, y1 = extent
-    col = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=client)
-    vis = pb.createVisualShape(
-        pb.GEOM_BOX,
-        halfExtents=[(x1 - x0) / 2, (y1 - y0) / 2, 0.005],
-        visualFramePosition=[0, 0, -0.005],
-        physicsClientId=client,
-    )
-    body = pb.createMultiBody(0.0, col, vis, ((x0 + x1) / 2, (y0 + y1) / 2, 0.0), physicsClientId=client)
-    pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=client)
-    return Body(body, "floor", ["floor"])
+    tile = max(VISUAL_TILE_M, (x1 - x0) / MAX_VISUAL_SHAPES, (y1 - y0) / 24)  # at most 16 x 24 tiles
+    bodies = []
+    for y, hy in _tiles(y1 - y0, tile):
+        parts = [
+            _Part("box", (hx, hy, 0.005), (x, 0, -0.005), "floor", collide=False) for x, hx in _tiles(x1 - x0, tile)
+        ]
+        col = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=client) if not bodies else -1
+        vis = _arrays(client, parts, False)
+        body = pb.createMultiBody(0.0, col, vis, ((x0 + x1) / 2, (y0 + y1) / 2 + y, 0.0), physicsClientId=client)
+        pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=client)
+        bodies.append(Body(body, "floor", [p.role for p in parts]))
+    return bodies

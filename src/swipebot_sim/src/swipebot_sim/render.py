@@ -71,10 +71,14 @@ def render(client: int, view, proj, width: int, height: int, near: float, far: f
     d = np.reshape(np.asarray(zbuf, dtype=np.float32), (height, width))
     depth = (far * near / (far - (far - near) * d)).astype(np.float32)
     depth[d >= 1.0 - 1e-7] = 0.0  # nothing before the far plane: no return
-    seg = np.reshape(np.asarray(seg, dtype=np.int64), (height, width))
-    ids = np.clip(seg, -1, len(label_lut) - 2) + 1
-    labels = label_lut[ids].astype(np.uint8)
+    seg = np.reshape(np.asarray(seg, dtype=np.int32), (height, width))  # body id, -1 = nothing
+    labels = label_lut.take(seg + 1, mode="clip")
     return rgb, depth, labels
+
+
+def depth_mm(depth_m: np.ndarray) -> np.ndarray:
+    """Metres (0 = no return) -> uint16 millimetres (0 = no return), as the RealSense driver publishes."""
+    return np.clip(np.round(depth_m * 1000.0), 0, 65535).astype(np.uint16)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -195,9 +199,12 @@ def role_appearance(role: str, rng: np.random.Generator):
     raise ValueError("unknown visual role %r" % role)
 
 
-def apply_appearance(client: int, body, rng: np.random.Generator, bank: TextureBank) -> None:
-    """Random colours/textures for every visual sub-shape of a models.Body (same roles share one draw)."""
-    chosen: dict[str, tuple] = {}
+def apply_appearance(
+    client: int, body, rng: np.random.Generator, bank: TextureBank, chosen: dict | None = None
+) -> None:
+    """Random colours/textures for every visual sub-shape of a models.Body. Sub-shapes of the same
+    role share one draw; pass the same chosen dict to share draws across bodies (the floor's rows)."""
+    chosen = {} if chosen is None else chosen
     for index, role in enumerate(body.roles):
         if role not in chosen:
             rgba, pattern = role_appearance(role, rng)

@@ -45,11 +45,6 @@ def image_msg(array: np.ndarray, encoding: str, stamp, frame_id: str) -> Image:
     return msg
 
 
-def depth_mm(depth_m: np.ndarray) -> np.ndarray:
-    """Metres (0 = no return) -> uint16 millimetres (0 = no return), as the RealSense driver publishes."""
-    return np.clip(np.round(depth_m * 1000.0), 0, 65535).astype(np.uint16)
-
-
 def camera_info_msg(width: int, height: int, intrinsics, stamp, frame_id: str) -> CameraInfo:
     fx, fy, cx, cy = intrinsics
     msg = CameraInfo()

@@ -18,8 +18,10 @@ from std_srvs.srv import Trigger, TriggerResponse
 from swipebot_msgs.msg import ContactEvent, SemanticObjectArray, WheelCurrents
 from swipebot_msgs.srv import LoadScenario, LoadScenarioResponse
 
+from . import render
 from . import ros_conversions as conv
 from .config import NodeParams, node_params_from_dict
+from .render_worker import CameraWorker
 from .robot import URDF_PATH
 from .scenario import ScenarioError, load_scenario
 from .world import World
@@ -32,6 +34,7 @@ class SimNode:
         self.params = params
         scenario = load_scenario(params.scenario)  # ScenarioError: nothing starts
         self.world = World(scenario, params.world, seed=params.seed)
+        self.camera = CameraWorker(self.world, params.seed, params.camera_workers) if params.camera_workers else None
         self.lock = threading.Lock()
         self.max_push_force = 2 * params.world.robot.wheel_torque_limit / params.world.robot.wheel_radius
         self._masses()
@@ -76,6 +79,8 @@ class SimNode:
     def on_reset(self, _req) -> TriggerResponse:
         with self.lock:
             self.world.reset()
+            if self.camera is not None:
+                self.camera.load(self.world.scenario, self.world.seed)
         return TriggerResponse(True, "reloaded scenario %s" % self.world.scenario.name)
 
     def on_load(self, req) -> LoadScenarioResponse:
@@ -86,6 +91,8 @@ class SimNode:
             return LoadScenarioResponse(False, str(exc))
         with self.lock:
             self.world.load(scenario, self.params.seed)
+            if self.camera is not None:
+                self.camera.load(scenario, self.params.seed)
             self._masses()
         return LoadScenarioResponse(True, "loaded scenario %s" % scenario.name)
 
@@ -114,16 +121,30 @@ class SimNode:
             self.objects_pub.publish(
                 conv.objects_msg(w.objects_ground_truth(), w.classes, self.max_push_force, self.masses, stamp)
             )
+        frame = self.camera.poll() if self.camera is not None else None
+        if frame is not None:
+            self.publish_camera(*frame)
         if w.due(p.camera.rate_hz):
-            c = p.camera
-            rgb, depth, labels = w.render_robot_camera()
-            info = conv.camera_info_msg(c.width, c.height, w.camera_intrinsics(c.width, c.height), stamp, OPTICAL_FRAME)
-            self.color_pub.publish(conv.image_msg(rgb, "rgb8", stamp, OPTICAL_FRAME))
-            self.color_info_pub.publish(info)
-            self.depth_pub.publish(conv.image_msg(conv.depth_mm(depth), "16UC1", stamp, OPTICAL_FRAME))
-            self.depth_info_pub.publish(info)
-            if self.labels_pub is not None:
-                self.labels_pub.publish(conv.image_msg(labels, "mono8", stamp, OPTICAL_FRAME))
+            if self.camera is None:
+                self.publish_camera(w.time, *w.render_robot_camera())
+            else:
+                if self.camera.full:  # keep the rate: wait for the oldest frame in flight
+                    self.publish_camera(*self.camera.poll(block=True))
+                self.camera.request()
+
+    def publish_camera(self, sim_time, rgb, depth, labels) -> None:
+        """One camera frame rendered from the world at sim_time (its stamp)."""
+        stamp = rospy.Time.from_sec(sim_time)
+        c = self.world.params.camera
+        info = conv.camera_info_msg(
+            c.width, c.height, self.world.camera_intrinsics(c.width, c.height), stamp, OPTICAL_FRAME
+        )
+        self.color_pub.publish(conv.image_msg(rgb, "rgb8", stamp, OPTICAL_FRAME))
+        self.color_info_pub.publish(info)
+        self.depth_pub.publish(conv.image_msg(render.depth_mm(depth), "16UC1", stamp, OPTICAL_FRAME))
+        self.depth_info_pub.publish(info)
+        if self.labels_pub is not None:
+            self.labels_pub.publish(conv.image_msg(labels, "mono8", stamp, OPTICAL_FRAME))
 
     def spin(self) -> None:
         rtf = self.params.real_time_factor
@@ -139,6 +160,8 @@ class SimNode:
                     time.sleep(ahead)
                 elif ahead < -0.25:  # behind (slow renders): do not burst to catch up
                     wall0, sim0 = time.monotonic(), sim
+        if self.camera is not None:
+            self.camera.close()
         self.world.close()
 
 

@@ -158,10 +158,11 @@ class World:
         for body in self._bodies:
             pb.removeBody(body.body_id, physicsClientId=self.client)
         self.scenario = scenario
+        self.seed = seed
         floor = models.build_floor(self.client, scenario.extent())
         self._walls = [models.build_wall(self.client, w) for w in scenario.all_walls()]
         self._objects = [(spec, models.build_object(self.client, spec)) for spec in scenario.objects]
-        self._bodies = [floor] + self._walls + [b for _, b in self._objects]
+        self._bodies = floor + self._walls + [b for _, b in self._objects]
         self._info: dict[int, tuple] = {}  # body id -> (object id, name, class id, fragile)
         for i, body in enumerate(self._walls):
             self._info[body.body_id] = (0, "wall_%d" % i, 0, False)
@@ -177,8 +178,8 @@ class World:
         self.randomize_appearance(seed)
 
     def reset(self) -> None:
-        """Reload the current scenario."""
-        self.load(self.scenario)
+        """Reload the current scenario (same appearance seed)."""
+        self.load(self.scenario, self.seed)
 
     def _class_of(self, kind: str):
         return next((c for c in self.classes if c.name == kind), None)
@@ -186,8 +187,9 @@ class World:
     def randomize_appearance(self, seed: int) -> None:
         """New procedural colours/textures for all objects, walls and the floor (deterministic by seed)."""
         rng = np.random.default_rng(seed)
+        floor: dict = {}  # one floor appearance over all its rows
         for body in self._bodies:
-            render.apply_appearance(self.client, body, rng, self.bank)
+            render.apply_appearance(self.client, body, rng, self.bank, floor if body.kind == "floor" else None)
 
     # -- time ---------------------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
@@ -270,6 +272,22 @@ class World:
     def camera_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """World position and 3x3 rotation of camera_color_optical_frame."""
         return self.robot.link_pose("camera_color_optical_frame")
+
+    def snapshot(self) -> list:
+        """Poses of everything that moves (robot base, wheels, objects): what a mirror world needs to
+        render the same image (render_worker)."""
+        c = self.client
+        bodies = [self.robot.body] + [b.body_id for _, b in self._objects]
+        poses = [pb.getBasePositionAndOrientation(b, physicsClientId=c) for b in bodies]
+        wheels = [s[0] for s in self.robot.wheel_states()]
+        return [bodies, poses, wheels]
+
+    def apply_snapshot(self, snapshot: list) -> None:
+        bodies, poses, wheels = snapshot
+        for body, (pos, orn) in zip(bodies, poses, strict=True):
+            pb.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
+        for joint, angle in zip(self.robot.wheels, wheels, strict=True):
+            pb.resetJointState(self.robot.body, joint, angle, physicsClientId=self.client)
 
     # -- ground truth -------------------------------------------------------------------------
     def objects_ground_truth(self) -> list[GroundTruthObject]:
