@@ -36,6 +36,7 @@ NODES = [
 ]
 MAX_RESTARTS = 2
 ROBOT_MASS_KG = 20.0
+SETTLE_TIME_S = 2.0  # sim seconds between the first labelled cloud and the goal
 
 
 class RunFailed(RuntimeError):
@@ -65,8 +66,8 @@ def costmap_geometry(scenario, resolution: float = 0.05, margin: float = 1.0) ->
     return {
         "origin_x": round(x0, 3),
         "origin_y": round(y0, 3),
-        "width_m": round(x1 - x0, 3),
-        "height_m": round(y1 - y0, 3),
+        "size_x": round(x1 - x0, 3),
+        "size_y": round(y1 - y0, 3),
         "resolution": resolution,
     }
 
@@ -108,6 +109,7 @@ class Recorder:
         self.last_objects = None
         self.costmap = None
         self.cost_objects = None
+        self.clouds = 0
         self.states: list[str] = []
         self.feedback: list[str] = []
         self.last_state = None
@@ -117,6 +119,8 @@ class Recorder:
             rospy.Subscriber("/sim/ground_truth/objects", SemanticObjectArray, self._on_objects, queue_size=2),
             rospy.Subscriber("/sim/contacts", ContactEvent, self._on_contact, queue_size=100),
             rospy.Subscriber("/costmap/combined", OccupancyGrid, self._on_costmap, queue_size=1),
+            # AnyMsg: only counted, never deserialised (perception is up once clouds flow)
+            rospy.Subscriber("/segmentation/points", rospy.AnyMsg, self._on_cloud, queue_size=1),
             rospy.Subscriber("/costmap/objects", SemanticObjectArray, self._on_cost_objects, queue_size=1),
             rospy.Subscriber("/planner/state", NavigationState, self._on_state, queue_size=10),
             rospy.Subscriber("/costmap/object_feedback", ObjectFeedback, self._on_feedback, queue_size=10),
@@ -149,6 +153,9 @@ class Recorder:
             self.contacts.append(
                 ev.Contact(msg.header.stamp.to_sec(), msg.object_name, msg.class_id, msg.fragile, msg.normal_force)
             )
+
+    def _on_cloud(self, _msg):
+        self.clouds += 1
 
     def _on_costmap(self, msg):
         self.costmap = msg
@@ -405,6 +412,10 @@ class Bringup:
             lambda: client.wait_for_server(rospy.Duration(0.5)), self.opts.startup_timeout, "move_base came not up"
         )
         self._wait(lambda: recorder.costmap is not None, self.opts.startup_timeout, "no costmap was published")
+        self._wait(lambda: recorder.clouds > 0, self.opts.startup_timeout, "perception published no cloud")
+        # Let the costmap take in a few frames (objects recognised, walls seen) before the goal.
+        settle_until = rospy.Time.now() + rospy.Duration(SETTLE_TIME_S)
+        self._wait(lambda: rospy.Time.now() >= settle_until, self.opts.startup_timeout, "the clock did not run")
         recorder.start_sampling()
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"

@@ -70,7 +70,7 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
     x0, x1, y0, y1 = scenario.extent(margin=0.5)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
-    ax.set_aspect("equal")
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("x [m] (map)")
     ax.set_ylabel("y [m]")
     ax.legend(loc="upper right", fontsize=7)

@@ -48,7 +48,7 @@ def test_overrides_follow_the_scenario():
     assert over["planner_node"]["allow_push"] is False
     geo = costmap_geometry(sc)
     x0, x1, y0, y1 = sc.extent(margin=1.0)
-    assert geo["origin_x"] == pytest.approx(x0, abs=1e-3) and geo["width_m"] == pytest.approx(x1 - x0, abs=1e-3)
+    assert geo["origin_x"] == pytest.approx(x0, abs=1e-3) and geo["size_x"] == pytest.approx(x1 - x0, abs=1e-3)
     assert over["costmap_node"] == geo
 
 
