@@ -174,21 +174,20 @@ SCHEMA = {
     },
 }
 
-_SAFE = yaml.SafeLoader("")
-
 
 class _Checker:
     """Walks a composed YAML node tree (which keeps line marks) and builds the dataclasses."""
 
     def __init__(self, source: str):
         self.source = source
+        self._loader = yaml.SafeLoader("")  # constructs scalars; one per document (it caches nodes)
 
     def fail(self, node, key: str, what: str) -> ScenarioError:
         line = node.start_mark.line + 1 if node is not None else 0
         return ScenarioError("%s:%d: %s: %s" % (self.source, line, key or "<top level>", what))
 
     def scalar(self, node):
-        return _SAFE.construct_object(node, deep=True)
+        return self._loader.construct_object(node, deep=True)
 
     def mapping(self, node, key: str, schema_name: str) -> dict:
         if not isinstance(node, yaml.MappingNode):

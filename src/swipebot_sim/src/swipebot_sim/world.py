@@ -134,6 +134,8 @@ class World:
     def __init__(self, scenario: Scenario, params: WorldParams | None = None, seed: int = 0):
         self.params = params or WorldParams()
         self.params.validate()
+        if self.params.gui and not os.environ.get("DISPLAY"):
+            raise ValueError("gui: no DISPLAY for the pybullet window (run headless without --gui)")
         self.classes = load_semantic_classes(self.params.semantic_classes or None)
         self.client = pb.connect(pb.GUI if self.params.gui else pb.DIRECT)
         if self.client < 0:
@@ -166,7 +168,7 @@ class World:
         self._info: dict[int, tuple] = {}  # body id -> (object id, name, class id, fragile)
         for i, body in enumerate(self._walls):
             self._info[body.body_id] = (0, "wall_%d" % i, 0, False)
-        lut = np.zeros(max(b.body_id for b in self._bodies + [models.Body(self.robot.body, "", [])]) + 2, np.uint8)
+        lut = np.zeros(max(self.robot.body, *(b.body_id for b in self._bodies)) + 2, np.uint8)  # body id + 1 -> class
         for i, (spec, body) in enumerate(self._objects):
             cls = self._class_of(spec.kind)
             class_id = cls.id if cls is not None else 0
