@@ -73,4 +73,5 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/planner_node.test)
+  add_rostest(test/rostest/push_supervision.test)
 endif()

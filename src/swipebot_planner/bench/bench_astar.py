@@ -7,8 +7,9 @@ Grids (float32 step factors >= 1, inf = blocked, written to .npy): random clutte
 path costs are comparable:
   - pyastar2d: a step into cell v costs w[v] whatever its length; ours with model "target".
   - MCP_Geometric: a step u->v costs length * (c[u] + c[v]) / 2; ours with model "mean".
-Times are medians of the CPU time (thread time, both sides) over repeats of a cold query (pyastar2d's C entry point on a pre-flattened array, so its
-Python wrapper's copy and checks are not counted against it; MCP_Geometric including its construction).
+Times are medians of the CPU time (thread time, both sides) over repeats of a cold query (pyastar2d's C
+entry point on a pre-flattened array, so its Python wrapper's copy and checks are not counted against it;
+MCP_Geometric including its construction).
 Also: a replan on an unchanged map (the robot moved along its path) and one pure-pursuit + supervisor cycle.
 Goals (issue 5): >= 2x faster than pyastar2d at equal cost; replan < 5 ms; controller cycle <= 0.1 ms.
 Usage: bench_astar.py [--sizes 1000 2000] [--repeats 3] [--runner PATH]

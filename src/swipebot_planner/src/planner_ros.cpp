@@ -354,6 +354,7 @@ void PlannerRos::publishCommand(const Velocity2D& cmd)
   twist.angular.z = cmd.angular;
   cmd_pub_.publish(twist);
   moving_ = cmd.linear != 0.0 || cmd.angular != 0.0;
+  last_cmd_ = cmd;
 }
 
 std::string PlannerRos::staleInputs(const ros::Time& now) const
@@ -533,6 +534,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       obs.distance_to_object = entry.distance;
     }
   }
+  obs.driving = std::abs(last_cmd_.linear) > 0.02;
   obs.currents_valid = true;
   obs.current = std::max(std::abs(currents_.left), std::abs(currents_.right));
   obs.current_limit = currents_.limit;
@@ -559,6 +561,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     planner_.invalidate();
     last_failure_ = "object " + std::to_string(decision_.heavy_object) + " too heavy: " + decision_.reason;
     ROS_WARN("planner: %s", last_failure_.c_str());
+  }
+  else if (!decision_.reason.empty() && decision_.mode == Mode::kBackingOff && decision_.reason != last_failure_)
+  {
+    last_failure_ = decision_.reason;
+    ROS_WARN("planner: backing off: %s", last_failure_.c_str());
   }
 
   if (decision_.mode == Mode::kSucceeded)

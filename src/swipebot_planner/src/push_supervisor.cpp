@@ -67,12 +67,28 @@ void PushSupervisor::reset()
   over_since_ = -1.0;
 }
 
-Decision PushSupervisor::abortPush(const Observation& obs, const std::string& reason)
+void PushSupervisor::resetProgress(const Observation& obs)
+{
+  progress_position_ = obs.position;
+  progress_time_ = obs.now;
+}
+
+bool PushSupervisor::stalled(const Observation& obs)
+{
+  if (!obs.driving || (obs.position - progress_position_).norm() >= params_.progress_distance)
+  {
+    resetProgress(obs);  // moving, or not asked to move (turning on the spot, stopped)
+    return false;
+  }
+  return obs.now - progress_time_ >= params_.progress_timeout;
+}
+
+Decision PushSupervisor::backOff(const Observation& obs, const std::string& reason, bool report)
 {
   Decision d;
   d.mode = mode_ = Mode::kBackingOff;
-  d.report_too_heavy = true;
-  d.heavy_object = pushed_object_;
+  d.report_too_heavy = report;
+  d.heavy_object = report ? pushed_object_ : 0;
   d.pushed_object = pushed_object_;
   d.reason = reason;
   d.reverse = true;
@@ -85,8 +101,13 @@ Decision PushSupervisor::abortPush(const Observation& obs, const std::string& re
 Decision PushSupervisor::classify(const Observation& obs)
 {
   Decision d;
+  const bool was_driving_on = mode_ == Mode::kFollowing || mode_ == Mode::kApproaching;
   if (!obs.has_path || obs.path_object == 0)
   {
+    if (!was_driving_on)
+    {
+      resetProgress(obs);
+    }
     d.mode = mode_ = obs.has_path ? Mode::kFollowing : Mode::kReplanning;
     d.stop = !obs.has_path;
     pushed_object_ = 0;
@@ -95,14 +116,17 @@ Decision PushSupervisor::classify(const Observation& obs)
   d.pushed_object = obs.path_object;
   if (obs.distance_to_object > params_.push_start_distance)
   {
+    if (!was_driving_on)
+    {
+      resetProgress(obs);
+    }
     d.mode = mode_ = Mode::kApproaching;
     pushed_object_ = obs.path_object;
     return d;
   }
   if (mode_ != Mode::kPushing || pushed_object_ != obs.path_object)
   {
-    progress_position_ = obs.position;
-    progress_time_ = obs.now;
+    resetProgress(obs);
     over_since_ = -1.0;
     over_peak_ = 0.0;
   }
@@ -179,25 +203,30 @@ Decision PushSupervisor::update(const Observation& obs)
         char reason[128];
         std::snprintf(reason, sizeof(reason), "current %.1f A > %.1f A for %.1f s", over_peak_, threshold,
                       obs.now - over_since_);
-        return abortPush(obs, reason);
+        return backOff(obs, reason, true);
       }
     }
     else
     {
       over_since_ = -1.0;
     }
-    if ((obs.position - progress_position_).norm() >= params_.progress_distance)
-    {
-      progress_position_ = obs.position;
-      progress_time_ = obs.now;
-    }
-    else if (obs.now - progress_time_ >= params_.progress_timeout)
+    if (stalled(obs))
     {
       char reason[128];
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while pushing",
                     params_.progress_distance, obs.now - progress_time_);
-      return abortPush(obs, reason);
+      return backOff(obs, reason, true);
     }
+  }
+  else if ((mode_ == Mode::kFollowing || mode_ == Mode::kApproaching) && obs.has_path && stalled(obs))
+  {
+    // Stuck against something that is not an object being pushed (e.g. a corner cut too close): back off
+    // and replan, reporting nothing.
+    char reason[128];
+    std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while %s", params_.progress_distance,
+                  obs.now - progress_time_, modeName(mode_));
+    pushed_object_ = 0;
+    return backOff(obs, reason, false);
   }
   return classify(obs);
 }

@@ -130,6 +130,7 @@ private:
   uint8_t published_mode_ = 255;
   Mode idle_mode_ = Mode::kIdle;  // shown while there is no goal: idle, or how the last goal ended
   bool moving_ = false;
+  Velocity2D last_cmd_;
 };
 
 }  // namespace swipebot_planner

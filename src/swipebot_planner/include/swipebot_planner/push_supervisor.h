@@ -48,6 +48,7 @@ struct Observation
   bool plan_failed = false;         // the latest plan failed (the node keeps the reason)
   uint32_t path_object = 0;         // object whose zone the path enters next (or the robot is in), 0 = none
   double distance_to_object = 0.0;  // m along the path to that zone, 0 when inside
+  bool driving = false;             // the last command asked for forward/backward motion (not just turning)
   bool currents_valid = false;
   double current = 0.0;                  // A, max(left, right)
   double current_limit = 0.0;            // A, the driver's limit from the message
@@ -64,7 +65,7 @@ struct Decision
   bool replan_now = false;
   bool report_too_heavy = false;  // this cycle: report heavy_object as too heavy
   uint32_t heavy_object = 0;
-  std::string reason;  // why the push was aborted, e.g. "current 9.8 A > 7.2 A for 0.6 s"
+  std::string reason;  // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s"
 };
 
 class PushSupervisor
@@ -88,7 +89,11 @@ public:
   }
 
 private:
-  Decision abortPush(const Observation& obs, const std::string& reason);
+  /** Stop and reverse; report = tell the costmap the pushed object is too heavy. */
+  Decision backOff(const Observation& obs, const std::string& reason, bool report);
+  void resetProgress(const Observation& obs);
+  /** True when asked to drive but moved less than progress_distance for progress_timeout. */
+  bool stalled(const Observation& obs);
   Decision classify(const Observation& obs);
 
   SupervisorParams params_;

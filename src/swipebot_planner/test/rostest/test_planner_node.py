@@ -47,6 +47,7 @@ class TestPlannerNode(unittest.TestCase):
         cls.cmds = []
         cls.states = []
         cls.grid = make_grid()
+        cls.publish_odom = True
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -79,7 +80,8 @@ class TestPlannerNode(unittest.TestCase):
         odom.header.frame_id = "odom"
         odom.child_frame_id = "base_link"
         odom.pose.pose.orientation.w = 1.0
-        cls.odom_pub.publish(odom)
+        if cls.publish_odom:
+            cls.odom_pub.publish(odom)
         currents = WheelCurrents()
         currents.header.stamp = now
         currents.left = currents.right = 1.0
@@ -159,6 +161,26 @@ class TestPlannerNode(unittest.TestCase):
         self.assertTrue(self.client.wait_for_result(rospy.Duration(15.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn("goal off the map", self.client.get_goal_status_text())
+
+    def test_stale_odometry_stops_the_robot(self):
+        self.client.send_goal(self.goal(3.0, 2.0))
+        self.assertTrue(
+            self.wait_for(lambda: self.cmds and abs(self.cmds[-1].linear.x) + abs(self.cmds[-1].angular.z) > 0)
+        )
+        type(self).publish_odom = False
+        try:
+            # odom_timeout is 1 s: within a few seconds the commands are zero while the goal stays active.
+            self.assertTrue(
+                self.wait_for(lambda: self.cmds and self.cmds[-1].linear.x == 0.0 and self.cmds[-1].angular.z == 0.0)
+            )
+            self.assertEqual(self.client.get_state(), GoalStatus.ACTIVE)
+        finally:
+            type(self).publish_odom = True
+        self.assertTrue(
+            self.wait_for(lambda: self.cmds and abs(self.cmds[-1].linear.x) + abs(self.cmds[-1].angular.z) > 0)
+        )
+        self.client.cancel_goal()
+        self.client.wait_for_result(rospy.Duration(10.0))
 
     def test_simple_goal_becomes_an_action_goal(self):
         with self.lock:

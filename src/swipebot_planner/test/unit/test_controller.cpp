@@ -29,6 +29,7 @@ Observation pushingObs(double now, double current, double x)
   o.has_path = true;
   o.path_object = 7;
   o.distance_to_object = 0.0;
+  o.driving = true;
   o.currents_valid = true;
   o.current = current;
   o.current_limit = 8.0;
@@ -180,6 +181,29 @@ TEST(PushSupervisor, NoProgressAbortsAndFreePathIsTaken)
   failed.plan_failed = true;
   EXPECT_EQ(other.update(failed).mode, Mode::kFailed);
   EXPECT_STREQ(modeName(Mode::kBackingOff), "backing_off");
+}
+
+TEST(PushSupervisor, StuckWhileFollowingBacksOffWithoutReporting)
+{
+  PushSupervisor sup;
+  Observation o = pushingObs(0.0, 8.0, 1.0);
+  o.path_object = 0;
+  Decision d;
+  for (; o.now < 10.0 && d.mode != Mode::kBackingOff; o.now += 0.05)
+  {
+    d = sup.update(o);
+  }
+  EXPECT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_FALSE(d.report_too_heavy);
+  EXPECT_NE(d.reason.find("while following"), std::string::npos) << d.reason;
+  // Turning on the spot (not driving) is not a stall.
+  PushSupervisor turning;
+  o.now = 0.0;
+  o.driving = false;
+  for (; o.now < 10.0; o.now += 0.05)
+  {
+    EXPECT_EQ(turning.update(o).mode, Mode::kFollowing);
+  }
 }
 
 int main(int argc, char** argv)

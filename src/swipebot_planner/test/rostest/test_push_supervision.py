@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""rostest: push, stall on the current limit, report the object too heavy, back off, take the detour.
+
+The test is the world: a kinematic diff-drive robot integrating /cmd_vel (tf map -> base_link, /odom), a
+6 m x 3 m corridor whose box (object 7, movable, push cost 1 s) leaves only a narrow detour, and motor
+currents that saturate when the robot presses on the box (which does not move: it is too heavy). When the
+planner reports the box too heavy, the test does what the costmap does: the box becomes lethal.
+"""
+
+import math
+import threading
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Point32, TransformStamped, Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import OccupancyGrid, Odometry
+
+from swipebot_msgs.msg import NavigationState, ObjectFeedback, SemanticObject, SemanticObjectArray, WheelCurrents
+
+RES = 0.05
+W, H = 120, 60  # 6 m x 3 m
+BOX = (2.5, 0.2, 3.0, 1.9)  # x0, y0, x1, y1 (m)
+ROBOT_RADIUS = 0.25
+LIMIT = 8.0
+
+
+def box_distance(x, y):
+    dx = max(BOX[0] - x, 0.0, x - BOX[2])
+    dy = max(BOX[1] - y, 0.0, y - BOX[3])
+    return math.hypot(dx, dy)
+
+
+def make_grid(box_lethal):
+    grid = OccupancyGrid()
+    grid.header.frame_id = "map"
+    grid.info.resolution = RES
+    grid.info.width = W
+    grid.info.height = H
+    grid.info.origin.orientation.w = 1.0
+    data = []
+    for j in range(H):
+        for i in range(W):
+            x, y = (i + 0.5) * RES, (j + 0.5) * RES
+            wall = min(y, 3.0 - y, x, 6.0 - x) - 0.2  # distance to the wall band
+            d = box_distance(x, y)
+            obstacle = min(wall, d) if box_lethal else wall
+            if obstacle <= 0.0:
+                v = 100
+            elif obstacle < ROBOT_RADIUS:
+                v = 99
+            elif obstacle < ROBOT_RADIUS + 0.4:  # costmap_2d's exponential decay beyond the inscribed radius
+                v = 1 + int(97 * (252 * math.exp(-8.0 * (obstacle - ROBOT_RADIUS)) - 1) / 251)
+            elif d == 0.0:
+                v = 10  # a movable object: its push cost, never lethal
+            else:
+                v = 0
+            data.append(v)
+    grid.data = data
+    return grid
+
+
+class TestPushSupervision(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_push_supervision")
+        cls.lock = threading.Lock()
+        cls.x, cls.y, cls.yaw = 1.0, 1.0, 0.0
+        cls.cmd = Twist()
+        cls.feedback = []
+        cls.modes = []
+        cls.heavy = False
+        cls.max_y = 0.0
+        cls.grid = make_grid(False)
+        cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
+        cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
+        cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
+        cls.currents_pub = rospy.Publisher("/wheel_currents", WheelCurrents, queue_size=1)
+        cls.tf = tf2_ros.TransformBroadcaster()
+        rospy.Subscriber("/cmd_vel", Twist, cls.on_cmd)
+        rospy.Subscriber("/costmap/object_feedback", ObjectFeedback, cls.on_feedback)
+        rospy.Subscriber("/planner/state", NavigationState, cls.on_state)
+        cls.step_timer = rospy.Timer(rospy.Duration(0.02), cls.step)
+        cls.map_timer = rospy.Timer(rospy.Duration(0.2), cls.publish_map)
+        cls.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        assert cls.client.wait_for_server(rospy.Duration(30.0)), "move_base action server did not come up"
+
+    @classmethod
+    def objects(cls):
+        box = SemanticObject()
+        box.id = 7
+        box.class_id = 1
+        box.class_name = "box"
+        box.footprint.points = [
+            Point32(x=BOX[0], y=BOX[1]),
+            Point32(x=BOX[2], y=BOX[1]),
+            Point32(x=BOX[2], y=BOX[3]),
+            Point32(x=BOX[0], y=BOX[3]),
+        ]
+        box.centroid.x, box.centroid.y = (BOX[0] + BOX[2]) / 2, (BOX[1] + BOX[3]) / 2
+        box.push_cost = 1.0
+        box.state = SemanticObject.STATE_TOO_HEAVY if cls.heavy else SemanticObject.STATE_MOVABLE
+        msg = SemanticObjectArray()
+        msg.header.frame_id = "map"
+        msg.header.stamp = rospy.Time.now()
+        msg.objects = [box]
+        return msg
+
+    @classmethod
+    def publish_map(cls, _event):
+        with cls.lock:
+            cls.grid.header.stamp = rospy.Time.now()
+            cls.grid_pub.publish(cls.grid)
+            cls.objects_pub.publish(cls.objects())
+
+    @classmethod
+    def step(cls, _event):
+        dt = 0.02
+        with cls.lock:
+            v, w = cls.cmd.linear.x, cls.cmd.angular.z
+            nyaw = cls.yaw + w * dt
+            nx = cls.x + v * dt * math.cos(nyaw)
+            ny = cls.y + v * dt * math.sin(nyaw)
+            # The box does not move: the robot stops where it would press further into it.
+            pressing = box_distance(nx, ny) < ROBOT_RADIUS and box_distance(nx, ny) < box_distance(cls.x, cls.y)
+            if not pressing:
+                cls.x, cls.y = nx, ny
+            cls.yaw = nyaw
+            cls.max_y = max(cls.max_y, cls.y)
+            now = rospy.Time.now()
+            t = TransformStamped()
+            t.header.stamp = now
+            t.header.frame_id = "map"
+            t.child_frame_id = "base_link"
+            t.transform.translation.x = cls.x
+            t.transform.translation.y = cls.y
+            t.transform.rotation.z = math.sin(cls.yaw / 2)
+            t.transform.rotation.w = math.cos(cls.yaw / 2)
+            cls.tf.sendTransform(t)
+            odom = Odometry()
+            odom.header.stamp = now
+            odom.header.frame_id = "odom"
+            odom.child_frame_id = "base_link"
+            odom.pose.pose.orientation = t.transform.rotation
+            odom.twist.twist.linear.x = v
+            cls.odom_pub.publish(odom)
+            currents = WheelCurrents()
+            currents.header.stamp = now
+            currents.left = currents.right = LIMIT if pressing else 1.5
+            currents.limit = LIMIT
+            cls.currents_pub.publish(currents)
+
+    @classmethod
+    def on_cmd(cls, msg):
+        with cls.lock:
+            cls.cmd = msg
+
+    @classmethod
+    def on_feedback(cls, msg):
+        with cls.lock:
+            cls.feedback.append(msg)
+            if msg.object_id == 7 and msg.state == SemanticObject.STATE_TOO_HEAVY:
+                cls.heavy = True  # the costmap's answer: lethal from now on
+                cls.grid = make_grid(True)
+
+    @classmethod
+    def on_state(cls, msg):
+        with cls.lock:
+            if not cls.modes or cls.modes[-1] != msg.mode_name:
+                cls.modes.append(msg.mode_name)
+
+    def test_heavy_box_is_reported_and_avoided(self):
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = "map"
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x = 5.0
+        goal.target_pose.pose.position.y = 1.0
+        goal.target_pose.pose.orientation.w = 1.0
+        self.client.send_goal(goal)
+        finished = self.client.wait_for_result(rospy.Duration(90.0))
+        with self.lock:
+            feedback, modes, max_y = list(self.feedback), list(self.modes), self.max_y
+            where = "robot at (%.2f, %.2f, %.2f), modes %s, feedback %s" % (self.x, self.y, self.yaw, modes, feedback)
+        self.assertTrue(finished, "goal did not finish: " + where)
+        self.assertEqual(
+            self.client.get_state(), GoalStatus.SUCCEEDED, "%s / modes %s" % (self.client.get_goal_status_text(), modes)
+        )
+        self.assertEqual(len(feedback), 1, feedback)
+        self.assertEqual(feedback[0].object_id, 7)
+        self.assertEqual(feedback[0].state, SemanticObject.STATE_TOO_HEAVY)
+        self.assertIn("current", feedback[0].reason)
+        deadline = rospy.Time.now() + rospy.Duration(5.0)  # the state may arrive just after the result
+        while "succeeded" not in modes and rospy.Time.now() < deadline:
+            rospy.sleep(0.05)
+            with self.lock:
+                modes = list(self.modes)
+        for expected in ("pushing", "backing_off", "replanning", "succeeded"):
+            self.assertIn(expected, modes)
+        self.assertLess(modes.index("pushing"), modes.index("backing_off"))
+        self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the detour above the box")
+        with self.lock:
+            self.assertLess(math.hypot(self.x - 5.0, self.y - 1.0), 0.25)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("swipebot_planner", "test_push_supervision", TestPushSupervision)
