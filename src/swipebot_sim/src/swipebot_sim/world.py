@@ -276,16 +276,16 @@ class World:
         return self.robot.link_pose("camera_color_optical_frame")
 
     def snapshot(self) -> list:
-        """Poses of everything that moves (robot base, wheels, objects): what a mirror world needs to
-        render the same image (render_worker)."""
+        """Poses of everything that moves (robot base, wheels, objects in scenario order): what a
+        mirror world of the same scenario needs to render the same image (render_worker)."""
         c = self.client
         bodies = [self.robot.body] + [b.body_id for _, b in self._objects]
         poses = [pb.getBasePositionAndOrientation(b, physicsClientId=c) for b in bodies]
-        wheels = [s[0] for s in self.robot.wheel_states()]
-        return [bodies, poses, wheels]
+        return [poses, [s[0] for s in self.robot.wheel_states()]]
 
     def apply_snapshot(self, snapshot: list) -> None:
-        bodies, poses, wheels = snapshot
+        poses, wheels = snapshot
+        bodies = [self.robot.body] + [b.body_id for _, b in self._objects]
         for body, (pos, orn) in zip(bodies, poses, strict=True):
             pb.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
         for joint, angle in zip(self.robot.wheels, wheels, strict=True):

@@ -11,6 +11,7 @@ def test_worker_frames_match_direct_renders_in_order():
     params = WorldParams()
     params.camera.width, params.camera.height = 160, 120
     with World(load_scenario("paper_1"), params, seed=4) as world:
+        world.reset()  # the mirror worlds have a different history (body ids): poses go by order
         camera = CameraWorker(world, seed=4, workers=2)
         try:
             expected = []
