@@ -391,7 +391,17 @@ void PlannerRos::rebuildGrid()
   {
     blocked.push_back(o);
   }
-  grid_ = buildSearchGrid(*costs_, movable, blocked, config_.grid);
+  SearchGrid next = buildSearchGrid(*costs_, movable, blocked, config_.grid);
+  // An unchanged world keeps the grid's version, so the planner answers replans from its previous search.
+  const bool same = have_grid_ && next.width == grid_.width && next.height == grid_.height &&
+                    next.resolution == grid_.resolution && next.origin_x == grid_.origin_x &&
+                    next.origin_y == grid_.origin_y && next.factor == grid_.factor && next.zone == grid_.zone &&
+                    next.zone_charge == grid_.zone_charge && next.zone_object == grid_.zone_object &&
+                    next.raw_cost == grid_.raw_cost;
+  if (!same)
+  {
+    grid_ = std::move(next);
+  }
   have_grid_ = true;
   grid_dirty_ = false;
   // Replan at once when the new costs cut the path we follow.
