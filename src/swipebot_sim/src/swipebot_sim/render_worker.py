@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -23,6 +24,7 @@ from .world import World
 
 def serve_fd(fd: int) -> None:
     """Entry of a worker process: serve requests on the socket fd (the first message is the world)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the process group: the parent decides
     conn = Connection(fd)
     try:
         scenario, params, seed = conn.recv()

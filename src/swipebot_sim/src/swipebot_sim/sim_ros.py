@@ -1,5 +1,5 @@
 """ROS ring of sim_node: owns a World, publishes every sensor topic on sim time, serves reset /
-load_scenario, pace the physics at ~real_time_factor. Topic table: docs/architecture.md."""
+load_scenario, paces the physics at ~real_time_factor. Topic table: docs/architecture.md."""
 
 from __future__ import annotations
 
@@ -152,7 +152,13 @@ class SimNode:
         while not rospy.is_shutdown():
             with self.lock:
                 self.world.step(1)
-                self.publish_due()
+                try:
+                    self.publish_due()
+                except (EOFError, OSError) as exc:  # a camera worker process is gone
+                    if rospy.is_shutdown():
+                        break
+                    rospy.logfatal("sim_node: camera worker failed: %r", exc)
+                    raise
                 sim = self.world.time
             if rtf > 0:
                 ahead = (sim - sim0) / rtf - (time.monotonic() - wall0)
@@ -169,8 +175,7 @@ def main(argv) -> int:
     gui = "--gui" in argv
     rospy.init_node("sim_node")
     try:
-        raw = rospy.get_param("~", {})
-        raw = {k: v for k, v in raw.items()}
+        raw = dict(rospy.get_param("~", {}))  # the keys of config/sim_node.yaml
         if gui:
             raw["gui"] = True
         params = node_params_from_dict(raw)
