@@ -163,6 +163,37 @@ ZoneEntry firstZoneEntry(const SearchGrid& grid, const Path& path)
   return entry;
 }
 
+ZoneEntry nextPushTarget(const SearchGrid& grid, const Path& path, double min_inside)
+{
+  ZoneEntry entry;
+  if (path.empty())
+  {
+    return entry;
+  }
+  const uint16_t start_zone = zoneAtPoint(grid, path.front());
+  if (start_zone != 0)
+  {
+    double inside = 0.0;
+    bool left = false;
+    for (size_t i = 1; i < path.size() && !left && inside < min_inside; ++i)
+    {
+      sampleSegment(path[i - 1], path[i], grid.resolution * 0.5,
+                    [&](const Eigen::Vector2d& p, double ds)
+                    {
+                      left = zoneAtPoint(grid, p) != start_zone;
+                      inside += left ? 0.0 : ds;
+                      return !left && inside < min_inside;
+                    });
+    }
+    if (!left)
+    {
+      entry.object_id = grid.zone_object[start_zone];
+      return entry;  // drives on into the object it touches (or the path ends inside its zone)
+    }
+  }
+  return firstZoneEntry(grid, path);
+}
+
 bool blockedAhead(const SearchGrid& grid, const Path& path, size_t from, double distance, uint32_t pushed_object)
 {
   if (grid.raw_cost.empty())

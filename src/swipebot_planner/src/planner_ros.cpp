@@ -530,19 +530,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   const size_t nearest = nearestIndex(path_, robot, 0, 1e9);
   if (obs.has_path)
   {
-    const uint32_t here = grid_.objectAt(robot);
-    const Path ahead(path_.begin() + nearest, path_.end());
-    if (here != 0)
-    {
-      obs.path_object = here;
-      obs.distance_to_object = 0.0;
-    }
-    else
-    {
-      const ZoneEntry entry = firstZoneEntry(grid_, ahead);
-      obs.path_object = entry.object_id;
-      obs.distance_to_object = entry.distance;
-    }
+    const ZoneEntry entry =
+        nextPushTarget(grid_, Path(path_.begin() + nearest, path_.end()), config_.grid.robot_radius);
+    obs.path_object = entry.object_id;
+    obs.distance_to_object = entry.distance;
   }
   obs.driving = std::abs(last_cmd_.linear) > 0.02;
   obs.currents_valid = true;

@@ -37,6 +37,13 @@ struct ZoneEntry
 ZoneEntry firstZoneEntry(const SearchGrid& grid, const Path& path);
 
 /**
+ * The object the robot at path.front() is pushing or about to push: the zone it starts in when the path
+ * stays in that zone for at least min_inside metres (it drives into the object; distance 0), otherwise the
+ * first other zone the path enters (a zone the path only grazes at its start is contact, not a push).
+ */
+ZoneEntry nextPushTarget(const SearchGrid& grid, const Path& path, double min_inside);
+
+/**
  * Look-ahead collision check: true when, within `distance` metres along the path from point index `from`,
  * a lethal or unknown cell of the raw costmap lies on the path, ignoring cells of pushed_object's zone.
  */

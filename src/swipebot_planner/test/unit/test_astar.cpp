@@ -379,6 +379,12 @@ TEST(PathTools, BlockedAheadIgnoresOnlyThePushedObject)
   const ZoneEntry entry = firstZoneEntry(grid, path);
   EXPECT_EQ(entry.object_id, 5u);
   EXPECT_NEAR(entry.distance, 0.25, 0.06);
+  // Starting inside the zone and driving on into the box: pushing it now.
+  const ZoneEntry pushing = nextPushTarget(grid, { { 1.9, 1.2 }, { 2.2, 1.2 } }, 0.25);
+  EXPECT_EQ(pushing.object_id, 5u);
+  EXPECT_DOUBLE_EQ(pushing.distance, 0.0);
+  // Touching the box's side and driving away from it: not a push.
+  EXPECT_EQ(nextPushTarget(grid, { { 1.85, 1.2 }, { 1.0, 1.2 } }, 0.25).object_id, 0u);
 }
 
 int main(int argc, char** argv)
