@@ -289,7 +289,7 @@ void PlannerRos::goalCallback()
   decision_ = Decision();
   decision_.mode = Mode::kReplanning;
   goal_start_ = ros::Time::now();
-  last_plan_success_ = goal_start_;
+  failing_since_ = ros::Time();
   path_.clear();
   pursuit_.reset();
   supervisor_.reset();
@@ -440,7 +440,7 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   {
     return false;
   }
-  last_plan_success_ = now;
+  failing_since_ = ros::Time();
   Path raw = cellsToPath(grid_, result.cells);
   if (result.start_escaped)
   {
@@ -507,8 +507,12 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     {
       path_.clear();
       pursuit_.reset();
+      if (failing_since_.isZero())
+      {
+        failing_since_ = now;
+      }
       const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
-      plan_failed = immediate || (now - last_plan_success_).toSec() >= config_.node.failure_patience;
+      plan_failed = immediate || (now - failing_since_).toSec() >= config_.node.failure_patience;
       if (plan_failed)
       {
         last_failure_ = toString(last_status_);

@@ -121,7 +121,8 @@ private:
 
   bool has_goal_ = false;
   geometry_msgs::PoseStamped goal_;
-  ros::Time goal_start_, last_plan_time_, last_plan_success_, last_control_, last_state_pub_, last_markers_;
+  ros::Time goal_start_, last_plan_time_, last_control_, last_state_pub_, last_markers_;
+  ros::Time failing_since_;  // first of the current run of failed plans, zero while plans succeed
   Path path_;
   bool force_replan_ = false;
   PlanStatus last_status_ = PlanStatus::kSuccess;
