@@ -88,8 +88,8 @@ private:
   std::string map_frame_;
   std::string robot_frame_;
   double transform_timeout_{ 0.2 };
+  pluginlib::ClassLoader<Layer> loader_;  ///< declared first: outlives the layers it created
   std::unique_ptr<SemanticCostmap> costmap_;
-  pluginlib::ClassLoader<Layer> loader_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber cloud_sub_, scan_sub_, feedback_sub_;

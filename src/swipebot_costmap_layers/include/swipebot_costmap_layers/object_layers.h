@@ -32,6 +32,9 @@ public:
 protected:
   /// Rasterises `obj` (grown by margin_m) into grid_: cost by max, object id and push cost.
   void paint(const TrackedObject& obj, double margin_m, std::uint8_t cost, bool tag);
+  /// Merges the tagged cells of grid_ into the master: cost by max; object id and push cost
+  /// copied too, except onto cells that end up inscribed/lethal when tag_lethal is false.
+  void mergeTagged(CostmapGrid& master, const CellBounds& bounds, bool tag_lethal) const;
 
   CostmapGrid grid_;
 };

@@ -45,4 +45,29 @@ void ObjectLayer::paint(const TrackedObject& obj, double margin_m, std::uint8_t 
                    });
 }
 
+void ObjectLayer::mergeTagged(CostmapGrid& master, const CellBounds& bounds, bool tag_lethal) const
+{
+  for (int j = bounds.min_j; j < bounds.max_j; ++j)
+  {
+    for (int i = bounds.min_i; i < bounds.max_i; ++i)
+    {
+      const std::size_t k = grid_.index(i, j);
+      if (grid_.objectIds()[k] == 0)
+      {
+        continue;
+      }
+      std::uint8_t& m = master.costs()[k];
+      if (m == kNoInformation || m < grid_.costs()[k])
+      {
+        m = grid_.costs()[k];
+      }
+      if (tag_lethal || m < kInscribedInflatedObstacle)
+      {
+        master.objectIds()[k] = grid_.objectIds()[k];
+        master.pushCosts()[k] = grid_.pushCosts()[k];
+      }
+    }
+  }
+}
+
 }  // namespace swipebot_costmap_layers

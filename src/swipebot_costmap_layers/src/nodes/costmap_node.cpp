@@ -6,9 +6,13 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "costmap_node");
+  // Held outside the try: roscpp (and its logging) shuts down with the last NodeHandle, so a
+  // start-up failure could not be reported otherwise.
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   try
   {
-    swipebot_costmap_layers::CostmapRos node(ros::NodeHandle(), ros::NodeHandle("~"));
+    swipebot_costmap_layers::CostmapRos node(nh, pnh);
     ros::spin();
   }
   catch (const std::exception& e)

@@ -20,24 +20,7 @@ void ActionCostLayer::updateCosts(CostmapGrid& master, const CellBounds& bounds)
       paint(obj, 0.0, obj.state == kStateTooHeavy ? kLethalObstacle : kFreeSpace, true);
     }
   }
-  for (int j = bounds.min_j; j < bounds.max_j; ++j)
-  {
-    for (int i = bounds.min_i; i < bounds.max_i; ++i)
-    {
-      const std::size_t k = grid_.index(i, j);
-      if (grid_.objectIds()[k] == 0)
-      {
-        continue;
-      }
-      std::uint8_t& m = master.costs()[k];
-      if (m == kNoInformation || m < grid_.costs()[k])
-      {
-        m = grid_.costs()[k];
-      }
-      master.objectIds()[k] = grid_.objectIds()[k];
-      master.pushCosts()[k] = grid_.pushCosts()[k];
-    }
-  }
+  mergeTagged(master, bounds, true);
 }
 
 }  // namespace swipebot_costmap_layers

@@ -35,28 +35,8 @@ void MovableLayer::updateCosts(CostmapGrid& master, const CellBounds& bounds)
       paint(obj, 0.0, objectCost(obj.push_cost_s), true);
     }
   }
-  // Max merge; the object id goes with the cost, except under lethal cells (they stay lethal).
-  for (int j = bounds.min_j; j < bounds.max_j; ++j)
-  {
-    for (int i = bounds.min_i; i < bounds.max_i; ++i)
-    {
-      const std::size_t k = grid_.index(i, j);
-      if (grid_.objectIds()[k] == 0)
-      {
-        continue;
-      }
-      std::uint8_t& m = master.costs()[k];
-      if (m == kNoInformation || m < grid_.costs()[k])
-      {
-        m = grid_.costs()[k];
-      }
-      if (m < kInscribedInflatedObstacle)
-      {
-        master.objectIds()[k] = grid_.objectIds()[k];
-        master.pushCosts()[k] = grid_.pushCosts()[k];
-      }
-    }
-  }
+  // The object id goes with the cost, except under lethal cells (they stay lethal, untagged).
+  mergeTagged(master, bounds, false);
 }
 
 }  // namespace swipebot_costmap_layers

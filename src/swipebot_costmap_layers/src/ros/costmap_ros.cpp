@@ -9,62 +9,42 @@
 
 namespace swipebot_costmap_layers
 {
-bool RosParamReader::get(const std::string& key, double& value) const
+namespace
 {
-  if (nh_.getParam(key, value))
+/// getParam, or false when unset; a set parameter of the wrong type is an error naming it.
+template <typename T>
+bool getTyped(const ros::NodeHandle& nh, const std::string& key, T& value, const char* expected)
+{
+  if (nh.getParam(key, value))
   {
     return true;
   }
-  int i = 0;
-  if (nh_.getParam(key, i))
+  if (nh.hasParam(key))
   {
-    value = i;
-    return true;
-  }
-  if (nh_.hasParam(key))
-  {
-    throw std::invalid_argument("parameter " + nh_.resolveName(key) + " must be a number");
+    throw std::invalid_argument("parameter " + nh.resolveName(key) + " must be " + expected);
   }
   return false;
+}
+}  // namespace
+
+bool RosParamReader::get(const std::string& key, double& value) const
+{
+  return getTyped(nh_, key, value, "a number");  // roscpp reads an int parameter as a double too
 }
 
 bool RosParamReader::get(const std::string& key, int& value) const
 {
-  if (nh_.getParam(key, value))
-  {
-    return true;
-  }
-  if (nh_.hasParam(key))
-  {
-    throw std::invalid_argument("parameter " + nh_.resolveName(key) + " must be an integer");
-  }
-  return false;
+  return getTyped(nh_, key, value, "an integer");
 }
 
 bool RosParamReader::get(const std::string& key, bool& value) const
 {
-  if (nh_.getParam(key, value))
-  {
-    return true;
-  }
-  if (nh_.hasParam(key))
-  {
-    throw std::invalid_argument("parameter " + nh_.resolveName(key) + " must be true or false");
-  }
-  return false;
+  return getTyped(nh_, key, value, "true or false");
 }
 
 bool RosParamReader::get(const std::string& key, std::string& value) const
 {
-  if (nh_.getParam(key, value))
-  {
-    return true;
-  }
-  if (nh_.hasParam(key))
-  {
-    throw std::invalid_argument("parameter " + nh_.resolveName(key) + " must be a string");
-  }
-  return false;
+  return getTyped(nh_, key, value, "a string");
 }
 
 CostmapParams loadCostmapParams(const ParamReader& p)
