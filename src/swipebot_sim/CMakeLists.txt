@@ -8,7 +8,7 @@ catkin_python_setup()
 
 catkin_package(CATKIN_DEPENDS geometry_msgs nav_msgs rosgraph_msgs rospy sensor_msgs std_msgs std_srvs swipebot_msgs tf2_ros)
 
-catkin_install_python(PROGRAMS nodes/sim_node bench/bench_realtime.py
+catkin_install_python(PROGRAMS nodes/sim_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch scenarios urdf
