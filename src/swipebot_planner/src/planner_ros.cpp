@@ -591,7 +591,18 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   Eigen::Vector2d lookahead = robot;
   if (decision_.reverse)
   {
-    cmd.linear = -config_.supervisor.back_off_speed;
+    // Reverse only while the robot's rim behind it stays off lethal/unknown cells (the supervisor's
+    // back_off_timeout ends a blocked back-off and the replan takes over).
+    const double reach = config_.grid.robot_radius + 0.1;
+    const Path behind = { robot, robot - reach * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw)) };
+    if (!blockedAhead(grid_, behind, 0, reach, decision_.pushed_object))
+    {
+      cmd.linear = -config_.supervisor.back_off_speed;
+    }
+    else
+    {
+      ROS_WARN_THROTTLE(1.0, "planner: obstacle behind, not backing off further");
+    }
   }
   else if (!decision_.stop && !path_.empty())
   {
