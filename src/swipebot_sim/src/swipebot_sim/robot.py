@@ -121,6 +121,7 @@ class Robot:
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self.vel = (0.0, 0.0)  # the ramped command actually applied
+        self._hold = None  # wheel angles held while stopped
         self.odom = np.zeros(3)  # x, y, yaw of base_link in odom
         self.odom_twist = (0.0, 0.0)
 
@@ -176,6 +177,22 @@ class Robot:
             _ramp(self.vel[1], target[1], p.max_angular_acc * dt),
         )
         v, w = self.vel
+        if v == 0.0 and w == 0.0:  # stopped: the driver holds the wheel angles (no creep), same torque cap
+            if self._hold is None:
+                self._hold = [s[0] for s in self.wheel_states()]
+                pb.setJointMotorControlArray(
+                    self.body,
+                    self.wheels,
+                    pb.POSITION_CONTROL,
+                    targetPositions=self._hold,
+                    targetVelocities=[0.0, 0.0],
+                    forces=[p.wheel_torque_limit] * 2,
+                    positionGains=[0.5, 0.5],
+                    velocityGains=[1.0, 1.0],
+                    physicsClientId=self.client,
+                )
+            return
+        self._hold = None
         half = 0.5 * p.wheel_separation
         targets = [(v - w * half) / p.wheel_radius, (v + w * half) / p.wheel_radius]
         pb.setJointMotorControlArray(

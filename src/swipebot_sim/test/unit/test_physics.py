@@ -57,5 +57,5 @@ def test_watchdog_stops_the_robot():
         world.step(int(1.0 * world.params.physics_rate_hz))  # no command for 1 s: stopped after 0.5 s + ramp
         assert abs(world.odometry()[1][0]) < 1e-3
         x = world.robot_pose().x
-        world.step(int(0.5 * world.params.physics_rate_hz))
-        assert abs(world.robot_pose().x - x) < 1e-3
+        world.step(int(10.0 * world.params.physics_rate_hz))  # stopped means stopped: no creep
+        assert abs(world.robot_pose().x - x) < 5e-4
