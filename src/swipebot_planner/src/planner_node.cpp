@@ -14,7 +14,7 @@ int main(int argc, char** argv)
     ROS_FATAL("planner_node: invalid parameters: %s", reason.c_str());
     return 1;
   }
-  swipebot_planner::PlannerRos node(nh, pnh, config);
+  swipebot_planner::PlannerRos node(nh, config);
   ros::spin();
   return 0;
 }

@@ -180,7 +180,7 @@ nav_msgs::Path toMsg(const Path& path, const std::string& frame, const ros::Time
   return msg;
 }
 
-PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const PlannerConfig& config)
+PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
   : config_(config),
     nh_(nh),
     tf_listener_(tf_buffer_),
@@ -188,7 +188,6 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const PlannerCon
     pursuit_(config.pursuit),
     supervisor_(config.supervisor)
 {
-  (void)pnh;
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   state_pub_ = nh_.advertise<swipebot_msgs::NavigationState>("planner/state", 5, true);

@@ -70,7 +70,8 @@ nav_msgs::Path toMsg(const Path& path, const std::string& frame, const ros::Time
 class PlannerRos
 {
 public:
-  PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh, const PlannerConfig& config);
+  /** Topics resolve in nh's namespace (the node runs in the root one); config comes from loadConfig(~). */
+  PlannerRos(ros::NodeHandle nh, const PlannerConfig& config);
 
 private:
   using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
