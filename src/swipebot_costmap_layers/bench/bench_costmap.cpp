@@ -5,6 +5,7 @@
 // Goal: <= 15 ms median.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -25,16 +26,32 @@ using namespace swipebot_costmap_layers;
 
 namespace
 {
-double medianMs(int runs, const std::function<void()>& fn)
+double threadCpuMs()
 {
-  std::vector<double> t;
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/// Median wall-clock ms; `cpu_ms` gets the median thread CPU time (the 2 cores are shared:
+/// wall time includes waiting for a core, CPU time does not).
+double medianMs(int runs, const std::function<void()>& fn, double* cpu_ms = nullptr)
+{
+  std::vector<double> t, c;
   for (int k = 0; k < runs; ++k)
   {
+    const double c0 = threadCpuMs();
     const auto a = std::chrono::steady_clock::now();
     fn();
     t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+    c.push_back(threadCpuMs() - c0);
   }
   std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  if (cpu_ms)
+  {
+    *cpu_ms = c[c.size() / 2];
+  }
   return t[t.size() / 2];
 }
 }  // namespace
@@ -85,7 +102,21 @@ int main(int argc, char** argv)
   {
     full();  // warm-up: allocations, first tracking
   }
-  const double full_ms = medianMs(31, full);
+  double full_cpu = 0.0, voxel_cpu = 0.0, naive_cpu = 0.0;
+  const double full_ms = medianMs(31, full, &full_cpu);
+  // The same update split in its two halves, for the record.
+  const double cloud_ms = medianMs(15,
+                                   [&]()
+                                   {
+                                     stamp += 0.1;
+                                     costmap.addCloud(view, to_map, stamp, &stats);
+                                   });
+  const double layers_ms = medianMs(15,
+                                    [&]()
+                                    {
+                                      costmap.addScan(scan);
+                                      costmap.update();
+                                    });
 
   pcl::PointCloud<pcl::PointXYZL>::Ptr raw(new pcl::PointCloud<pcl::PointXYZL>);
   raw->resize(n);
@@ -99,44 +130,48 @@ int main(int argc, char** argv)
   }
   const float leaf = static_cast<float>(params.cloud.voxel_leaf);
   pcl::PointCloud<pcl::PointXYZL> out;
-  const double voxel_ms = medianMs(11,
-                                   [&]()
-                                   {
-                                     pcl::VoxelGrid<pcl::PointXYZL> vg;
-                                     vg.setInputCloud(raw);
-                                     vg.setLeafSize(leaf, leaf, leaf);
-                                     vg.filter(out);
-                                   });
-  const double naive_ms = medianMs(3,
-                                   [&]()
-                                   {
-                                     pcl::PointCloud<pcl::PointXYZL>::Ptr kept(new pcl::PointCloud<pcl::PointXYZL>);
-                                     pcl::StatisticalOutlierRemoval<pcl::PointXYZL> sor;
-                                     sor.setInputCloud(raw);
-                                     sor.setMeanK(params.cloud.sor_mean_k);
-                                     sor.setStddevMulThresh(params.cloud.sor_stddev);
-                                     sor.filter(*kept);
-                                     pcl::VoxelGrid<pcl::PointXYZL> vg;
-                                     vg.setInputCloud(kept);
-                                     vg.setLeafSize(leaf, leaf, leaf);
-                                     vg.filter(out);
-                                   });
+  auto voxel_grid = [&]()
+  {
+    pcl::VoxelGrid<pcl::PointXYZL> vg;
+    vg.setInputCloud(raw);
+    vg.setLeafSize(leaf, leaf, leaf);
+    vg.filter(out);
+  };
+  auto sor_first = [&]()
+  {
+    pcl::PointCloud<pcl::PointXYZL>::Ptr kept(new pcl::PointCloud<pcl::PointXYZL>);
+    pcl::StatisticalOutlierRemoval<pcl::PointXYZL> sor;
+    sor.setInputCloud(raw);
+    sor.setMeanK(params.cloud.sor_mean_k);
+    sor.setStddevMulThresh(params.cloud.sor_stddev);
+    sor.filter(*kept);
+    pcl::VoxelGrid<pcl::PointXYZL> vg;
+    vg.setInputCloud(kept);
+    vg.setLeafSize(leaf, leaf, leaf);
+    vg.filter(out);
+  };
+  const double voxel_ms = medianMs(11, voxel_grid, &voxel_cpu);
+  const double naive_ms = medianMs(3, sor_first, &naive_cpu);
 
   std::printf("bench_costmap: %zu points (640x480), grid %dx%d at %.2f m, %zu objects tracked\n", n,
               costmap.master().sizeX(), costmap.master().sizeY(), costmap.master().resolution(),
               costmap.objects().size());
   std::printf("  per frame: %zu object points -> %zu voxels -> %zu after SOR -> %zu clusters\n", stats.object_points,
               stats.voxels, stats.voxels_after_sor, stats.clusters);
-  std::printf("  full update (transform, filters, SOR, clustering, tracking, 5 layers, combined): median %.2f ms\n",
-              full_ms);
-  std::printf(
-      "  PCL VoxelGrid alone on the same cloud (the floor):                          median %.2f ms  "
-      "(full update / VoxelGrid = %.2f)\n",
-      voxel_ms, full_ms / voxel_ms);
-  std::printf(
-      "  SOR before downsampling (the naive order):                                  median %.2f ms  "
-      "(naive / full update = %.1fx)\n",
-      naive_ms, naive_ms / full_ms);
-  std::printf("  goal <= 15 ms median: %s (%.1f Hz)\n", full_ms <= 15.0 ? "met" : "NOT met", 1000.0 / full_ms);
+  std::printf("  %-58s %9s %9s %s\n", "median of each", "wall ms", "cpu ms", "ratio (wall)");
+  std::printf("  %-58s %9.2f %9.2f\n", "full update (tf, filters, SOR, clusters, tracking, layers)", full_ms, full_cpu);
+  std::printf("  %-58s %9.2f %9.2f full / VoxelGrid = %.2f\n", "PCL VoxelGrid alone, same cloud (the floor)", voxel_ms,
+              voxel_cpu, full_ms / voxel_ms);
+  std::printf("  %-58s %9.2f %9.2f naive / full = %.1fx\n", "SOR then VoxelGrid (the naive order)", naive_ms, naive_cpu,
+              naive_ms / full_ms);
+  std::printf("  split (wall): cloud -> objects %.2f ms, scan + 5 layers + combined grid %.2f ms\n", cloud_ms,
+              layers_ms);
+  for (const TrackedObject& o : costmap.objects())
+  {
+    std::printf("  object %u %s at (%.2f, %.2f), %.3f m^2, %.1f s\n", o.id, o.class_name.c_str(), o.centroid.x,
+                o.centroid.y, o.area_m2, o.push_cost_s);
+  }
+  std::printf("  goal <= 15 ms median: %s (wall %.2f ms = %.0f Hz; cpu %.2f ms)\n", full_ms <= 15.0 ? "met" : "NOT met",
+              full_ms, 1000.0 / full_ms, full_cpu);
   return 0;
 }

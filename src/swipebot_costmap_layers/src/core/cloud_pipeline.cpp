@@ -23,20 +23,22 @@ constexpr std::uint8_t kKindUnknown = 0;
 constexpr std::uint8_t kKindBackground = 1;
 constexpr std::uint8_t kKindObject = 2;
 
-struct ObjectPoint
-{
-  float x, y, z;
-  std::uint8_t label;
-};
-
 /// Raw-point statistics of one voxel: centroid sums and the xy extent (for accurate hulls).
 struct Voxel
 {
+  std::uint64_t key{ 0 };
   float sx{ 0 }, sy{ 0 }, sz{ 0 };
   float min_x{ 0 }, max_x{ 0 }, min_y{ 0 }, max_y{ 0 };
   std::uint32_t n{ 0 };
   std::uint8_t label{ 0 };
 };
+
+/// floor() for floats in a sane range (|v| < 2^31), without the libm call.
+std::int64_t fastFloor(float v)
+{
+  const auto i = static_cast<std::int64_t>(v);
+  return i - (static_cast<float>(i) > v ? 1 : 0);
+}
 
 float readFloat(const std::uint8_t* p)
 {
@@ -218,47 +220,77 @@ void CloudPipelineParams::validate() const
   }
 }
 
+/// Per-class voxel grid as an open-addressing hash table that grows with the number of voxels
+/// (not points): a frame's few thousand voxels stay in cache.
 struct CloudPipeline::Impl
 {
-  std::vector<ObjectPoint> points;
-  std::vector<std::uint64_t> keys;  ///< open-addressing table, 0 = empty slot
+  std::vector<std::uint64_t> keys;  ///< 0 = empty slot (object labels are >= 1, so keys are not 0)
   std::vector<std::int32_t> slots;
   std::vector<Voxel> voxels;
   int bits{ 0 };
+  std::uint64_t last_key{ 0 };  ///< consecutive pixels mostly fall into the same voxel
+  std::int32_t last_index{ -1 };
 
-  /// Sizes the hash table for up to n voxels (load factor <= 0.5) and empties it.
-  void prepare(std::size_t n)
+  void reset()
   {
-    int b = 10;
-    while ((std::size_t(1) << b) < 2 * n)
-    {
-      ++b;
-    }
-    bits = b;
-    keys.assign(std::size_t(1) << b, 0);
-    slots.resize(std::size_t(1) << b);
+    bits = 12;
+    keys.assign(std::size_t(1) << bits, 0);
+    slots.resize(std::size_t(1) << bits);
     voxels.clear();
+    last_key = 0;
+    last_index = -1;
+  }
+
+  std::size_t home(std::uint64_t key) const
+  {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+  }
+
+  void grow()
+  {
+    ++bits;
+    keys.assign(std::size_t(1) << bits, 0);
+    slots.resize(std::size_t(1) << bits);
+    const std::size_t mask = keys.size() - 1;
+    for (std::size_t k = 0; k < voxels.size(); ++k)
+    {
+      std::size_t s = home(voxels[k].key);
+      while (keys[s] != 0)
+      {
+        s = (s + 1) & mask;
+      }
+      keys[s] = voxels[k].key;
+      slots[s] = static_cast<std::int32_t>(k);
+    }
   }
 
   Voxel& find(std::uint64_t key)
   {
-    const std::size_t mask = keys.size() - 1;
-    std::size_t s = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
-    while (true)
+    if (key == last_key)
     {
-      if (keys[s] == key)
-      {
-        return voxels[slots[s]];
-      }
+      return voxels[last_index];
+    }
+    if (2 * (voxels.size() + 1) > keys.size())
+    {
+      grow();
+    }
+    const std::size_t mask = keys.size() - 1;
+    std::size_t s = home(key);
+    while (keys[s] != key)
+    {
       if (keys[s] == 0)
       {
         keys[s] = key;
         slots[s] = static_cast<std::int32_t>(voxels.size());
         voxels.emplace_back();
-        return voxels.back();
+        voxels.back().key = key;
+        break;
       }
       s = (s + 1) & mask;
     }
+    last_key = key;
+    last_index = slots[s];
+    return voxels[last_index];
   }
 };
 
@@ -291,8 +323,8 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
     throw std::invalid_argument("cloud rejected: " + problem);
   }
   Impl& d = *impl_;
-  d.points.clear();
-  d.points.reserve(cloud.num_points / 2);
+  d.reset();
+  const float inv_leaf = static_cast<float>(1.0 / params_.voxel_leaf);
 
   const Eigen::Matrix3f r = cloud_to_map.linear();
   const Eigen::Vector3f t = cloud_to_map.translation();
@@ -338,8 +370,8 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
       if (kind == kKindBackground)
       {
         ++stats.floor;
-        const int ci = static_cast<int>(std::floor((mx - ox) * inv_res));
-        const int cj = static_cast<int>(std::floor((my - oy) * inv_res));
+        const auto ci = fastFloor((mx - ox) * inv_res);
+        const auto cj = fastFloor((my - oy) * inv_res);
         if (ci >= 0 && cj >= 0 && ci < sx && cj < sy)
         {
           world.free_epoch[static_cast<std::size_t>(cj) * sx + ci] = epoch;
@@ -360,36 +392,26 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
         continue;
       }
     }
-    d.points.push_back(ObjectPoint{ mx, my, mz, static_cast<std::uint8_t>(label) });
-  }
-  stats.object_points = d.points.size();
-
-  // Per-class voxel grid: the class is part of the voxel key, so classes never mix.
-  d.prepare(d.points.size());
-  const float inv_leaf = static_cast<float>(1.0 / params_.voxel_leaf);
-  for (const ObjectPoint& q : d.points)
-  {
-    const std::uint64_t ix =
-        static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(q.x * inv_leaf)) + (1 << 19)) & 0xFFFFF;
-    const std::uint64_t iy =
-        static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(q.y * inv_leaf)) + (1 << 19)) & 0xFFFFF;
-    const std::uint64_t iz =
-        static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(q.z * inv_leaf)) + (1 << 15)) & 0xFFFF;
-    const std::uint64_t key = (std::uint64_t(q.label) << 56) | (ix << 36) | (iy << 16) | iz;
+    // Per-class voxel grid: the class is part of the voxel key, so classes never mix.
+    ++stats.object_points;
+    const std::uint64_t ix = static_cast<std::uint64_t>(fastFloor(mx * inv_leaf) + (1 << 19)) & 0xFFFFF;
+    const std::uint64_t iy = static_cast<std::uint64_t>(fastFloor(my * inv_leaf) + (1 << 19)) & 0xFFFFF;
+    const std::uint64_t iz = static_cast<std::uint64_t>(fastFloor(mz * inv_leaf) + (1 << 15)) & 0xFFFF;
+    const std::uint64_t key = (std::uint64_t(label) << 56) | (ix << 36) | (iy << 16) | iz;
     Voxel& v = d.find(key);
     if (v.n == 0)
     {
-      v.label = q.label;
-      v.min_x = v.max_x = q.x;
-      v.min_y = v.max_y = q.y;
+      v.label = static_cast<std::uint8_t>(label);
+      v.min_x = v.max_x = mx;
+      v.min_y = v.max_y = my;
     }
-    v.sx += q.x;
-    v.sy += q.y;
-    v.sz += q.z;
-    v.min_x = std::min(v.min_x, q.x);
-    v.max_x = std::max(v.max_x, q.x);
-    v.min_y = std::min(v.min_y, q.y);
-    v.max_y = std::max(v.max_y, q.y);
+    v.sx += mx;
+    v.sy += my;
+    v.sz += mz;
+    v.min_x = std::min(v.min_x, mx);
+    v.max_x = std::max(v.max_x, mx);
+    v.min_y = std::min(v.min_y, my);
+    v.max_y = std::max(v.max_y, my);
     ++v.n;
   }
   stats.voxels = d.voxels.size();
