@@ -24,9 +24,12 @@ uint8_t costFromOccupancy(int8_t value)
   {
     return kCostFree;
   }
-  // Costmap2DPublisher maps 1..252 to 1 + (97 * (c - 1)) / 251; invert to the centre of the bucket.
-  const double c = 1.0 + (static_cast<double>(value) - 1.0) * 251.0 / 97.0;
-  return static_cast<uint8_t>(std::clamp(std::lround(c), 1L, 252L));
+  // Costmap2DPublisher maps cost c in 1..252 to 1 + (97 * (c - 1)) / 251 (integer division); invert to the
+  // middle of the costs that publish as this value.
+  const int v = value;
+  const int lo = 1 + (251 * (v - 1) + 96) / 97;  // smallest c with 97 (c - 1) >= 251 (v - 1)
+  const int hi = (251 * v + 96) / 97;            // largest c with 97 (c - 1) < 251 v
+  return static_cast<uint8_t>(std::clamp((lo + hi) / 2, 1, 252));
 }
 
 bool GridGeometry::worldToCell(const Eigen::Vector2d& p, Cell* cell) const

@@ -363,7 +363,13 @@ TEST(SearchGrid, ZonesOverrideInflationButKeepWalls)
   EXPECT_EQ(costFromOccupancy(-1), kCostUnknown);
   EXPECT_EQ(costFromOccupancy(0), kCostFree);
   EXPECT_EQ(costFromOccupancy(98), 252);
-  EXPECT_EQ(costFromOccupancy(1), 1);
+  EXPECT_EQ(costFromOccupancy(1), 2);  // costs 1..3 publish as 1
+  // Every published value maps back to a cost that publishes as the same value (costmap_2d's table).
+  const auto publish = [](int c) { return 1 + (97 * (c - 1)) / 251; };
+  for (int c = 1; c <= 252; ++c)
+  {
+    EXPECT_EQ(publish(costFromOccupancy(static_cast<int8_t>(publish(c)))), publish(c)) << c;
+  }
 }
 
 TEST(PathTools, BlockedAheadIgnoresOnlyThePushedObject)
