@@ -489,6 +489,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     ROS_WARN_THROTTLE(2.0, "planner: stopped, stale or missing input: %s", stale.empty() ? "tf pose" : stale.c_str());
     stopRobot();
+    force_replan_ = true;  // the pursuit was reset: plan afresh when the inputs are back
     publishState(now, false);
     return;
   }
