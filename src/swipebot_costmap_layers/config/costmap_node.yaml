@@ -38,6 +38,11 @@ tracker:
   match_distance: 0.5           # m: a cluster within this of a tracked object's centroid (same class) keeps its id;
                                 #    the footprint becomes the new view + the old extent not proven free
   clear_fraction: 0.5           # an unseen object is forgotten once this fraction of its interior cells is proven free
+  # The camera sees a close object only in part; the LIDAR sees its whole near face. The hits of a
+  # scan segment (one surface) touching an object join its footprint, recomputed every scan.
+  lidar_attach: 0.1             # m: a segment with a hit this close to the camera hull belongs to the object
+  lidar_growth: 0.25            # m: its hits up to this far from the camera hull join the footprint (0 = off)
+  lidar_segment_gap: 0.08       # m: consecutive hits closer than this are one surface
 
 # Layers, in update order (costmap_2d's plugins list); each reads ~<name>/<key>.
 plugins:

@@ -15,8 +15,11 @@ namespace swipebot_costmap_layers
 {
 struct TrackerParams
 {
-  double match_distance{ 0.5 };  ///< m, max centroid distance for a cluster to keep an object's id
-  double clear_fraction{ 0.5 };  ///< unseen object forgotten when this fraction of its cells is proven free
+  double match_distance{ 0.5 };      ///< m, max centroid distance for a cluster to keep an object's id
+  double clear_fraction{ 0.5 };      ///< unseen object forgotten when this fraction of its cells is proven free
+  double lidar_attach{ 0.1 };        ///< m: a LIDAR segment with a hit this close to an object belongs to it
+  double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint
+  double lidar_segment_gap{ 0.08 };  ///< m: consecutive hits closer than this are one segment (one surface)
   void validate() const;
 };
 
@@ -30,6 +33,12 @@ public:
   void update(const std::vector<Cluster>& clusters, double stamp_s, const CostmapGrid& grid, WorldModel& world);
 
   /// Feedback ("object 3 too heavy"). Returns false with `message` set for an unknown id or state.
+  /// The camera sees a close object only in part (its field of view is ~54 degrees); the LIDAR
+  /// sees its whole near face. Each object's footprint becomes its camera hull plus the hits of
+  /// scan segments touching it (within lidar_attach), up to lidar_growth from the camera hull.
+  /// Recomputed from the camera hull every scan, so it never creeps along a wall.
+  void growWithScan(const ScanObservation& scan, WorldModel& world) const;
+
   bool setState(WorldModel& world, std::uint32_t id, std::uint8_t state, std::string& message) const;
   void clear(WorldModel& world);
 

@@ -31,7 +31,8 @@ struct TrackedObject
   std::uint32_t id{ 0 };  ///< stable across frames, never 0
   std::uint8_t class_id{ 0 };
   std::string class_name;
-  Polygon footprint;  ///< convex hull, map frame, metres
+  Polygon footprint;  ///< published convex hull, map frame, metres: the camera's plus LIDAR growth
+  Polygon observed;   ///< the camera-based hull the tracker maintains (never grown by the LIDAR)
   Point2 centroid;
   double area_m2{ 0.0 };
   double push_cost_s{ 0.0 };  ///< class push-cost model applied to area_m2

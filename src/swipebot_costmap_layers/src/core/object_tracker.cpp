@@ -18,6 +18,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameter clear_fraction must be in (0, 1]");
   }
+  if (!(lidar_attach >= 0.0 && lidar_growth >= 0.0 && lidar_segment_gap > 0.0))
+  {
+    throw std::invalid_argument("tracker parameters lidar_attach, lidar_growth must be >= 0, lidar_segment_gap > 0");
+  }
 }
 
 void ObjectTracker::configure(const TrackerParams& params, const swipebot_msgs::SemanticClasses& classes)
@@ -31,7 +35,7 @@ void ObjectTracker::refresh(TrackedObject& obj) const
 {
   const swipebot_msgs::SemanticClass* cls = classes_ ? classes_->find(obj.class_id) : nullptr;
   obj.class_name = cls ? cls->name : "unknown";
-  obj.area_m2 = polygonArea(obj.footprint);
+  obj.area_m2 = polygonArea(obj.footprint);  // the published footprint (camera + LIDAR)
   obj.centroid = polygonCentroid(obj.footprint);
   obj.push_cost_s = cls ? cls->push_cost.seconds(obj.area_m2) : 0.0;
   if (cls && cls->fragile)
@@ -120,7 +124,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     // vacated cells are seen free and drop out, while parts out of view (too close, half out
     // of the image, the hidden far side) are kept.
     std::vector<Point2> pts = cl.hull;
-    for (const Point2& v : obj.footprint)
+    for (const Point2& v : obj.observed)
     {
       int i, j;
       if (grid.worldToMap(v.x, v.y, i, j) && !world.provenFree(grid.index(i, j)))
@@ -128,7 +132,8 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
         pts.push_back(v);
       }
     }
-    obj.footprint = convexHull(std::move(pts));
+    obj.observed = convexHull(std::move(pts));
+    obj.footprint = obj.observed;
     obj.last_seen_s = stamp_s;
     ++obj.times_seen;
     refresh(obj);
@@ -174,7 +179,8 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     TrackedObject obj;
     obj.id = next_id_++;
     obj.class_id = clusters[c].class_id;
-    obj.footprint = clusters[c].hull;
+    obj.observed = clusters[c].hull;
+    obj.footprint = obj.observed;
     obj.last_seen_s = stamp_s;
     obj.times_seen = 1;
     refresh(obj);
@@ -186,6 +192,69 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   {
     std::fill(world.free_epoch.begin(), world.free_epoch.end(), 0);
     world.epoch = 1;
+  }
+}
+
+void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world) const
+{
+  if (params_.lidar_growth <= 0.0 || world.objects.empty())
+  {
+    return;
+  }
+  // Segments: runs of consecutive returns with no jump larger than lidar_segment_gap.
+  std::vector<std::pair<std::size_t, std::size_t>> segments;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= scan.ends.size(); ++k)
+  {
+    const bool breaks = k == scan.ends.size() || !scan.hit[k] ||
+                        (k > start && std::hypot(scan.ends[k].x - scan.ends[k - 1].x,
+                                                 scan.ends[k].y - scan.ends[k - 1].y) > params_.lidar_segment_gap);
+    if (!breaks)
+    {
+      continue;
+    }
+    if (k > start && scan.hit[start])
+    {
+      segments.emplace_back(start, k);
+    }
+    start = (k < scan.ends.size() && scan.hit[k]) ? k : k + 1;
+  }
+  auto distance = [](const Polygon& poly, const Point2& p)
+  {
+    if (poly.size() >= 3 && pointInPolygon(poly, p.x, p.y))
+    {
+      return 0.0;
+    }
+    return distanceToPolygonBoundary(poly, p.x, p.y);
+  };
+  for (TrackedObject& obj : world.objects)
+  {
+    if (obj.observed.empty())
+    {
+      continue;
+    }
+    std::vector<Point2> pts = obj.observed;
+    for (const auto& seg : segments)
+    {
+      bool touches = false;
+      for (std::size_t k = seg.first; k < seg.second && !touches; ++k)
+      {
+        touches = distance(obj.observed, scan.ends[k]) <= params_.lidar_attach;
+      }
+      if (!touches)
+      {
+        continue;
+      }
+      for (std::size_t k = seg.first; k < seg.second; ++k)
+      {
+        if (distance(obj.observed, scan.ends[k]) <= params_.lidar_growth)
+        {
+          pts.push_back(scan.ends[k]);
+        }
+      }
+    }
+    obj.footprint = pts.size() > obj.observed.size() ? convexHull(std::move(pts)) : obj.observed;
+    refresh(obj);
   }
 }
 

@@ -101,6 +101,7 @@ void SemanticCostmap::addScan(const ScanInput& scan)
     grid.worldToMap(ex, ey, ei, ej);
     raytraceLine(grid, oi, oj, ei, ej, max_cells, [&](int i, int j) { world.free_epoch[grid.index(i, j)] = epoch; });
   }
+  tracker_.growWithScan(obs, world);
   world.pending_scans.push_back(std::move(obs));
   while (world.pending_scans.size() > params_.max_pending_scans)
   {

@@ -253,3 +253,37 @@ TEST(SemanticCostmap, ClearForgetsEverything)
   EXPECT_TRUE(s.costmap.objects().empty());
   EXPECT_EQ(s.cost(3.02, 0.0), kFreeSpace);
 }
+
+TEST(Tracker, LidarCompletesAPartlySeenObjectButNotItsNeighbours)
+{
+  // Paper scenario 1: a box 0.29 m in front of the camera, wider than its field of view there,
+  // a second box beside the robot (not in view), 0.11 m from the first.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(0.51, -0.35, 1.01, 0.35, 0.45), box(-0.4, 0.46, 0.4, 0.96, 0.45) };
+  s.see(scene);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  double camera_y = 0.0;
+  for (const Point2& v : s.costmap.objects()[0].footprint)
+  {
+    camera_y = std::max(camera_y, std::abs(v.y));
+  }
+  EXPECT_LT(camera_y, 0.33) << "control: the camera alone sees part of the face";
+  s.scan(scene);
+  s.costmap.update();
+  const TrackedObject& o = s.costmap.objects()[0];
+  double min_y = 1e9, max_y = -1e9;
+  for (const Point2& v : o.footprint)
+  {
+    min_y = std::min(min_y, v.y);
+    max_y = std::max(max_y, v.y);
+  }
+  EXPECT_NEAR(min_y, -0.35, 0.03);
+  EXPECT_NEAR(max_y, 0.35, 0.03) << "the neighbour's hits must not join";
+  EXPECT_NEAR(o.push_cost_s, 2.0 + 12.0 * o.area_m2, 1e-9);
+  int i, j;
+  s.costmap.master().worldToMap(0.53, 0.33, i, j);
+  EXPECT_EQ(s.static_layer->grid()->cost(i, j), kFreeSpace) << "the face's corner hits are explained";
+  EXPECT_LT(s.cost(0.53, 0.0), kInscribedInflatedObstacle) << "the face is movable, not inscribed";
+  EXPECT_EQ(s.cost(0.0, 0.48), kLethalObstacle) << "the unseen neighbour is an unknown obstacle";
+}
