@@ -66,10 +66,12 @@ def tail(path, lines=40):
 
 
 def packages(args):
+    """The packages of src/ whose tests the catkin and pytest stages run. The stack package
+    'swipebot' (src/swipebot -> ..) is not among them: its tests are the system stage."""
     found = sorted(
         os.path.basename(os.path.dirname(p)) for p in glob.glob(os.path.join(ROOT, "src", "*", "package.xml"))
     )
-    return [p for p in found if not args.package or p in args.package]
+    return [p for p in found if p != "swipebot" and (not args.package or p in args.package)]
 
 
 def stage_lint(args, results, logs):
@@ -129,25 +131,47 @@ def stage_system(args, results, logs):
 
 
 def collect(results):
-    """Read every JUnit file: returns (passed, failed, skipped, failures)."""
+    """Read every JUnit file: returns (passed, failed, skipped, failures).
+
+    A suite that reports errors or failures without a matching test case (a test script
+    that died before running any case) counts them as failures, and so does a result
+    file with no test case at all: a test that ran nothing has not passed.
+    """
     passed = failed = skipped = 0
     failures = []
     for path in sorted(glob.glob(os.path.join(results, "**", "*.xml"), recursive=True)):
+        rel = os.path.relpath(path, results)
         try:
             root = ET.parse(path).getroot()
         except ET.ParseError as exc:
             failed += 1
-            failures.append("%s: unreadable result file (%s)" % (os.path.relpath(path, results), exc))
+            failures.append("%s: unreadable result file (%s)" % (rel, exc))
             continue
-        for case in root.iter("testcase"):
-            label = "%s: %s.%s" % (os.path.relpath(path, results), case.get("classname", ""), case.get("name", ""))
-            if case.find("failure") is not None or case.find("error") is not None:
-                failed += 1
-                failures.append(label)
-            elif case.find("skipped") is not None:
-                skipped += 1
-            else:
-                passed += 1
+        suites = [root] if root.tag == "testsuite" else list(root.iter("testsuite"))
+        cases_in_file = 0
+        for suite in suites:
+            suite_failed = 0
+            for case in suite.iter("testcase"):
+                cases_in_file += 1
+                label = "%s: %s.%s" % (rel, case.get("classname", ""), case.get("name", ""))
+                if case.find("failure") is not None or case.find("error") is not None:
+                    failed += 1
+                    suite_failed += 1
+                    failures.append(label)
+                elif case.find("skipped") is not None:
+                    skipped += 1
+                else:
+                    passed += 1
+            reported = int(suite.get("errors", 0) or 0) + int(suite.get("failures", 0) or 0)
+            if reported > suite_failed:
+                failed += reported - suite_failed
+                failures.append(
+                    "%s: suite %s reports %d error(s) outside its test cases"
+                    % (rel, suite.get("name"), reported - suite_failed)
+                )
+        if cases_in_file == 0:
+            failed += 1
+            failures.append("%s: no test case ran" % rel)
     return passed, failed, skipped, failures
 
 
