@@ -111,8 +111,14 @@ void SemanticCostmap::addScan(const ScanInput& scan)
 
 void SemanticCostmap::setRobotPose(double x, double y)
 {
-  layered_.world().robot = Point2{ x, y };
-  layered_.world().robot_valid = true;
+  WorldModel& world = layered_.world();
+  world.robot = Point2{ x, y };
+  world.robot_valid = true;
+  // The robot's own disc holds no object: an object overlapping it is where the robot pushed it
+  // from (while pushing, the object is too close for the camera and the LIDAR).
+  const CostmapGrid& grid = layered_.master();
+  rasterizePolygon(grid, Polygon{ Point2{ x, y } }, params_.robot_radius,
+                   [&](int i, int j) { world.free_epoch[grid.index(i, j)] = world.epoch; });
 }
 
 void SemanticCostmap::update()

@@ -243,3 +243,19 @@ TEST(CloudPipeline, TallObjectSeenFromTheFrontGetsTheMinimumDepth)
   EXPECT_NEAR(min_x, 2.3, 0.03);
   EXPECT_NEAR(maxX(clusters[0].hull), 2.6, 0.05);
 }
+
+TEST(Tracker, TheRobotsOwnDiscProvesCellsFree)
+{
+  // While pushing, the object is too close for the camera and the LIDAR; where the robot now
+  // stands the object is not any more.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
+  s.see(scene);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  synthetic::Scene over;  // the robot stands where the box was, looking back
+  over.robot_x = 1.8;
+  over.robot_yaw = M_PI;
+  s.see(over);
+  EXPECT_TRUE(s.costmap.objects().empty());
+}
