@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "swipebot_costmap_layers/layer.h"
 #include "swipebot_costmap_layers/world_model.h"
@@ -37,6 +38,7 @@ protected:
   void mergeTagged(CostmapGrid& master, const CellBounds& bounds, bool tag_lethal) const;
 
   CostmapGrid grid_;
+  std::vector<std::size_t> painted_;  ///< cells written since the last update (reset at the next)
 };
 
 class MovableLayer : public ObjectLayer

@@ -11,21 +11,30 @@ void ObjectLayer::matchSize()
 {
   const CostmapGrid& m = layered_costmap_->master();
   grid_.resize(m.sizeX(), m.sizeY(), m.resolution(), m.originX(), m.originY());
+  painted_.clear();
 }
 
 void ObjectLayer::reset()
 {
   grid_.reset();
+  painted_.clear();
 }
 
 void ObjectLayer::updateBounds(double /*robot_x*/, double /*robot_y*/, Bounds& bounds)
 {
-  // Objects move and vanish between updates: the layer repaints its whole grid each time.
+  // Objects move and vanish between updates: the layer repaints its objects each time, after
+  // resetting only the cells painted last time (cheaper than the whole grid).
   if (!grid_.sameGeometry(layered_costmap_->master()))
   {
     matchSize();
   }
-  grid_.reset();
+  for (const std::size_t k : painted_)
+  {
+    grid_.costs()[k] = grid_.defaultCost();
+    grid_.objectIds()[k] = 0;
+    grid_.pushCosts()[k] = 0.0f;
+  }
+  painted_.clear();
   bounds.expand(grid_.originX(), grid_.originY(), grid_.originX() + grid_.sizeX() * grid_.resolution(),
                 grid_.originY() + grid_.sizeY() * grid_.resolution());
 }
@@ -36,6 +45,7 @@ void ObjectLayer::paint(const TrackedObject& obj, double margin_m, std::uint8_t 
                    [&](int i, int j)
                    {
                      const std::size_t k = grid_.index(i, j);
+                     painted_.push_back(k);
                      grid_.costs()[k] = std::max(grid_.costs()[k], cost);
                      if (tag)
                      {
