@@ -1,6 +1,7 @@
-# The 'swipebot' stack package (see package.xml): built with the workspace through the
-# link src/swipebot -> .. ; its only targets are the system tests in tests/, rostests
-# with the simulator in the loop (make -C build run_tests_swipebot).
+# The 'swipebot' stack package (see package.xml): built with the workspace through
+# src/swipebot/ (links to this file, package.xml and tests/); its only targets are the
+# system tests in tests/, rostests with the simulator in the loop
+# (make -C build run_tests_swipebot).
 cmake_minimum_required(VERSION 3.0.2)
 project(swipebot)
 

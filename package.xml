@@ -1,11 +1,11 @@
 <?xml version="1.0"?>
 <?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
 <!--
-  The stack package 'swipebot'. It sits at the repository root, which is the catkin
-  workspace root, and joins the source space through the link src/swipebot -> ..
-  (catkin's discovery stops at this manifest, so the link cannot recurse, and the six
-  packages in src/ are found beside it: nothing is hidden; tests/unit/test_workspace.py
-  checks both). It is
+  The stack package 'swipebot'. Its files sit at the repository root, which is the
+  catkin workspace root; the source space sees them through src/swipebot/, a folder of
+  three links (package.xml, CMakeLists.txt, tests -> ../../…). Discovery from src/ never
+  looks at the root, so this manifest hides nothing, and no link points at an ancestor,
+  so no tool that follows links can loop (tests/unit/test_workspace.py checks both). It is
     - the stack's release record: version, licence, the packages it consists of
       (test_workspace.py keeps the list equal to src/),
     - the home of the cross-package system tests in tests/ (simulator in the loop),

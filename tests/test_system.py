@@ -10,7 +10,6 @@ Arguments (after rostest's own): --scenario NAME --expect success|failure
 
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
@@ -93,12 +92,11 @@ class SystemTest(unittest.TestCase):
         )
 
     def test_robot_stopped_at_the_end(self):
-        traj = self.record.trajectory if self.record else []
-        self.assertGreater(len(traj), 5, "no trajectory recorded")
-        t_end = traj[-1][0]
-        tail = [p for p in traj if p[0] >= t_end - 1.0]
-        moved = math.hypot(tail[-1][1] - tail[0][1], tail[-1][2] - tail[0][2])
-        self.assertLess(moved, 0.05, "the robot still moved %.2f m in the last second" % moved)
+        self.assertIsNotNone(self.record)
+        self.assertGreater(len(self.record.trajectory), 5, "no trajectory recorded")
+        moved = self.record.motion_after_end_m
+        self.assertIsNotNone(moved, "the robot's pose after the verdict was not recorded")
+        self.assertLess(moved, 0.02, "the robot moved %.3f m in the second after the verdict" % moved)
 
 
 if __name__ == "__main__":

@@ -3,8 +3,7 @@
 
 clang-format  every tracked C/C++ file matches .clang-format (--fix rewrites)
 ruff          ruff check + ruff format --check over the tree (--fix rewrites)
-catkin_lint   catkin_lint on the source space src/ reports no errors (nor, for the six
-              packages, warnings or notices)
+catkin_lint   catkin_lint -W2 --strict on the source space src/: no error, warning or notice
 """
 
 import os
@@ -41,15 +40,9 @@ def ruff(fix):
 
 
 def catkin_lint(fix):
-    # The six packages: -W2 --strict, every notice counts. rosdep is not used on Debian,
-    # so its database is skipped (--offline; catkin_lint then says it cannot load it).
-    # The stack package 'swipebot' (src/swipebot -> ..) is checked for errors only: its
-    # directory is the whole workspace, so catkin_lint's "executable but not installed"
-    # warnings would list every other package's scripts and the devel space.
-    base = ["/usr/bin/catkin_lint", "--offline", "src"]
-    strict = subprocess.call(base + ["-W2", "--strict", "--skip-pkg", "swipebot"], cwd=ROOT)
-    stack = subprocess.call(base + ["-W0", "--pkg", "swipebot"], cwd=ROOT)
-    return strict or stack
+    # -W2 --strict: every warning and notice counts. rosdep is not used on Debian, so its
+    # database is skipped (--offline; catkin_lint then says it cannot load it).
+    return subprocess.call(["/usr/bin/catkin_lint", "--offline", "-W2", "--strict", "src"], cwd=ROOT)
 
 
 CHECKS = {"clang-format": clang_format, "ruff": ruff, "catkin_lint": catkin_lint}

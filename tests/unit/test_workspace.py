@@ -25,12 +25,17 @@ def test_catkin_discovers_every_package_from_src():
         assert os.path.basename(path) == pkg.name
 
 
-def test_stack_package_is_the_root_through_a_link():
-    link = os.path.join(ROOT, "src", "swipebot")
-    assert os.path.islink(link) and os.path.samefile(link, ROOT)
-    # discovery stops at the root manifest: the link does not make src/ appear twice
-    found = find_packages(os.path.join(ROOT, "src"))
-    assert sorted(found) == sorted(PACKAGES | {"swipebot"})
+def test_stack_package_joins_src_through_links_without_a_loop():
+    folder = os.path.join(ROOT, "src", "swipebot")
+    assert os.path.isdir(folder) and not os.path.islink(folder)
+    for name in ("package.xml", "CMakeLists.txt", "tests"):
+        link = os.path.join(folder, name)
+        assert os.path.islink(link) and os.path.samefile(link, os.path.join(ROOT, name))
+    # no link anywhere under src/ points at one of its own ancestors (os.walk would loop)
+    for dirpath, dirnames, _files in os.walk(os.path.join(ROOT, "src")):
+        for d in dirnames:
+            target = os.path.realpath(os.path.join(dirpath, d))
+            assert not os.path.realpath(dirpath).startswith(target + os.sep) and target != os.path.realpath(dirpath)
 
 
 def test_stack_package_lists_the_stack():

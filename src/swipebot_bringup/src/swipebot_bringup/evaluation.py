@@ -63,6 +63,7 @@ class RunRecord:
     shortest_path_m: float | None = None
     modes: list[str] = dataclasses.field(default_factory=list)  # planner mode names, in order, deduplicated
     feedback: list[str] = dataclasses.field(default_factory=list)  # "object 3 too_heavy: <reason>" reports
+    motion_after_end_m: float | None = None  # how far the robot moved in the 1 s (sim) after the verdict
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)

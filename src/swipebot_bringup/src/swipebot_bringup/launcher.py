@@ -37,6 +37,7 @@ NODES = [
 MAX_RESTARTS = 2
 ROBOT_MASS_KG = 20.0
 SETTLE_TIME_S = 2.0  # sim seconds between the first labelled cloud and the goal
+STOP_CHECK_S = 1.0  # sim seconds the robot is watched after the verdict (it must stand still)
 
 
 class RunFailed(RuntimeError):
@@ -443,10 +444,18 @@ class Bringup:
         text = client.get_goal_status_text()
         success = state == GoalStatus.SUCCEEDED
         elapsed = rospy.Time.now().to_sec() - sim_start
-        time.sleep(0.5)  # the last ground-truth objects and trajectory sample
+        # Watch the robot for STOP_CHECK_S of sim time after the verdict: it must stand still.
         recorder._sample(None)
+        before = recorder.trajectory[-1] if recorder.trajectory else None
+        until = rospy.Time.now() + rospy.Duration(STOP_CHECK_S)
+        self._wait(lambda: rospy.Time.now() >= until, 30.0, "the clock stopped after the verdict")
+        recorder._sample(None)
+        after = recorder.trajectory[-1] if recorder.trajectory else None
         reason = "" if success else "%s: %s" % (GoalStatus.to_string(state), text or "no reason given")
-        return self._record(recorder, success, reason, elapsed if success else None, wall_start, classes)
+        record = self._record(recorder, success, reason, elapsed if success else None, wall_start, classes)
+        if before is not None and after is not None:
+            record.motion_after_end_m = math.hypot(after[1] - before[1], after[2] - before[2])
+        return record
 
     def _record(self, recorder, success, reason, time_to_goal, wall_start, classes) -> ev.RunRecord:
         with recorder.lock:
