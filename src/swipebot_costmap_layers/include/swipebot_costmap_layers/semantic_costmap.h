@@ -95,6 +95,7 @@ private:
   LayeredCostmap layered_;
   CloudPipeline pipeline_;
   ObjectTracker tracker_;
+  ScanObservation last_scan_;  ///< the latest scan, re-applied to the footprints after each cloud
 };
 
 }  // namespace swipebot_costmap_layers

@@ -64,6 +64,10 @@ std::vector<Cluster> SemanticCostmap::addCloud(const CloudView& cloud, const Eig
 {
   std::vector<Cluster> clusters = pipeline_.process(cloud, cloud_to_map, layered_.master(), layered_.world(), stats);
   tracker_.update(clusters, stamp_s, layered_.master(), layered_.world());
+  if (!last_scan_.ends.empty())
+  {
+    tracker_.growWithScan(last_scan_, layered_.world());  // keep the LIDAR completion between scans
+  }
   return clusters;
 }
 
@@ -102,6 +106,7 @@ void SemanticCostmap::addScan(const ScanInput& scan)
     raytraceLine(grid, oi, oj, ei, ej, max_cells, [&](int i, int j) { world.free_epoch[grid.index(i, j)] = epoch; });
   }
   tracker_.growWithScan(obs, world);
+  last_scan_ = obs;
   world.pending_scans.push_back(std::move(obs));
   while (world.pending_scans.size() > params_.max_pending_scans)
   {
@@ -130,6 +135,7 @@ void SemanticCostmap::update()
 void SemanticCostmap::clear()
 {
   layered_.reset();
+  last_scan_ = ScanObservation{};
 }
 
 bool SemanticCostmap::setObjectState(std::uint32_t id, std::uint8_t state, std::string& message)
