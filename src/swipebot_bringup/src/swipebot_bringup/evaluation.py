@@ -64,6 +64,7 @@ class RunRecord:
     modes: list[str] = dataclasses.field(default_factory=list)  # planner mode names, in order, deduplicated
     feedback: list[str] = dataclasses.field(default_factory=list)  # "object 3 too_heavy: <reason>" reports
     motion_after_end_m: float | None = None  # how far the robot moved in the 1 s (sim) after the verdict
+    solvable: bool | None = None  # a way exists pushing only objects the drive can move (ground truth)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -193,6 +194,7 @@ class RunMetrics:
     perception: str
     baseline: str
     success: bool
+    solvable: bool | None
     reason: str
     time_to_goal_s: float | None
     path_length_m: float
@@ -219,6 +221,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         perception=record.perception,
         baseline=record.baseline,
         success=record.success,
+        solvable=record.solvable,
         reason=record.reason,
         time_to_goal_s=record.time_to_goal_s,
         path_length_m=round(length, 3),
@@ -249,6 +252,12 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "baseline": baseline,
                 "runs": len(items),
                 "success_rate": len(ok) / len(items),
+                "solvable_runs": sum(1 for r in items if r.solvable),
+                "success_rate_solvable": (
+                    sum(1 for r in items if r.solvable and r.success) / sum(1 for r in items if r.solvable)
+                    if any(r.solvable for r in items)
+                    else None
+                ),
                 "mean_time_to_goal_s": float(np.mean(times)) if times else None,
                 "mean_path_length_m": float(np.mean([r.path_length_m for r in ok])) if ok else None,
                 "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
@@ -261,23 +270,26 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
-        "| scenario | perception | planner | runs | success | mean time to goal (s) | mean path (m)"
-        " | pushes/run | fragile contacts | mean INS |"
+        "| scenario | perception | planner | runs | success | success (solvable) | mean time to goal (s)"
+        " | mean path (m) | pushes/run | fragile contacts | mean INS |"
     )
-    lines = [head, "|" + "---|" * 10]
+    lines = [head, "|" + "---|" * 11]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %.2f | %d | %.3f |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %.2f | %d | %.3f |"
             % (
                 s["scenario"],
                 s["perception"],
                 "lethal baseline" if s["baseline"] == "lethal" else "SwipeBot",
                 s["runs"],
                 100 * s["success_rate"],
+                "—"
+                if s["success_rate_solvable"] is None
+                else "%.0f %% of %d" % (100 * s["success_rate_solvable"], s["solvable_runs"]),
                 fmt(s["mean_time_to_goal_s"]),
                 fmt(s["mean_path_length_m"], "%.2f"),
                 s["mean_objects_pushed"],

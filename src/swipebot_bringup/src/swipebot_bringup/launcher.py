@@ -36,6 +36,7 @@ NODES = [
 ]
 MAX_RESTARTS = 2
 ROBOT_MASS_KG = 20.0
+ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
 SETTLE_TIME_S = 2.0  # sim seconds between the first labelled cloud and the goal
 STOP_CHECK_S = 1.0  # sim seconds the robot is watched after the verdict (it must stand still)
 
@@ -201,8 +202,14 @@ class Recorder:
         return out
 
 
-def shortest_path(scenario, classes, resolution: float = 0.05, robot_radius: float = 0.25) -> float | None:
-    """L* for INS: walls and non-movable objects stay, movable objects are removed."""
+def shortest_path(
+    scenario, classes, resolution: float = 0.05, robot_radius: float = 0.25, max_push_force: float | None = None
+) -> float | None:
+    """L* for INS: walls and non-movable objects stay, movable objects are removed.
+
+    With ``max_push_force`` (N), movable objects whose sliding friction (mass * g * friction)
+    exceeds it stay too: then a length means the scenario is solvable by pushing.
+    """
     import numpy as np
 
     x0, x1, y0, y1 = scenario.extent(margin=1.0)
@@ -235,7 +242,8 @@ def shortest_path(scenario, classes, resolution: float = 0.05, robot_radius: flo
             cls = classes.by_name(obj.kind)
         except KeyError:
             cls = None
-        if cls is None or not cls.movable:
+        too_heavy = max_push_force is not None and obj.mass * 9.81 * obj.friction > max_push_force
+        if cls is None or not cls.movable or too_heavy:
             blocked |= fill_polygon(obj.footprint())
     blocked = ev.inflate(blocked, int(math.ceil(robot_radius / resolution)))
     start = (scenario.robot_start.x, scenario.robot_start.y)
@@ -474,6 +482,7 @@ class Bringup:
                 objects_end=recorder.poses(recorder.last_objects),
                 contacts=list(recorder.contacts),
                 shortest_path_m=shortest_path(self.scenario, classes),
+                solvable=shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N) is not None,
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
             )

@@ -60,3 +60,13 @@ def test_shortest_path_exists_for_paper_1():
     length = shortest_path(sc, load_semantic_classes())
     straight = ((sc.goal.x - sc.robot_start.x) ** 2 + (sc.goal.y - sc.robot_start.y) ** 2) ** 0.5
     assert length is not None and straight - 0.1 <= length <= straight * 1.5
+
+
+def test_solvability_counts_only_pushable_objects():
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import load_scenario
+
+    classes = load_semantic_classes()
+    assert shortest_path(load_scenario("heavy_box"), classes, max_push_force=70.0) is not None  # box_light
+    assert shortest_path(load_scenario("impassable"), classes, max_push_force=70.0) is None  # 150 kg box
+    assert shortest_path(load_scenario("impassable"), classes) is not None  # L*: movable boxes removed

@@ -83,4 +83,6 @@ def test_summary_and_table():
     summary = ev.summarize(rows)
     assert len(summary) == 1 and summary[0]["success_rate"] == 0.5
     table = ev.markdown_table(summary)
-    assert "| paper_1 | oracle | SwipeBot | 2 | 50 % |" in table
+    assert "| paper_1 | oracle | SwipeBot | 2 | 50 % | — |" in table
+    solvable = [ev.metrics(record(solvable=True)), ev.metrics(record(seed=1, success=False, solvable=True))]
+    assert ev.summarize(solvable)[0]["success_rate_solvable"] == 0.5
