@@ -18,6 +18,12 @@ failure_patience: 1.0           # s a plan may keep failing (costmap catching up
                                 #   failure's text ("goal in an obstacle", "no path", ...); "goal off the map" aborts at once
 collision_check_distance: 0.6   # m of path ahead checked for lethal/unknown cells (the pushed object excepted)
 shortcut_max_segment: 2.0       # m, longest straight segment of the cost-safe shortcutting (0 = unbounded)
+align_push: true                # approach the object to push from behind (pre-push pose, A*), then push straight
+                                #   through its centroid along the direction the plan crosses it (snapped to a face)
+push_run_up: 0.35               # m of straight run-up on the push line before the object's zone (pre-push pose)
+push_lateral_tolerance: 0.1     # m: the robot this close to the push line (and behind its start) pushes on along it;
+                                #   farther off (the object slid or turned away) it lines up again
+push_snap_angle: 0.5            # rad: a push direction this close to a footprint face's normal pushes square onto it
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale
@@ -25,6 +31,8 @@ nominal_speed: 0.3              # m/s: a push cost of t s is charged as t * nomi
 robot_radius: 0.25              # m: a movable object's zone = footprint dilated by this (robot centre there = contact)
 footprint_margin: 0.1           # m: lethal cells farther than this from a movable footprint (walls) stay lethal in its zone
 allow_unknown: false            # plan through unknown (-1) cells at the highest non-lethal cost
+allow_push: true                # false = the lethal baseline (classic navigation): every movable object's zone is
+                                #   blocked like a lethal obstacle, nothing is ever pushed
 
 # --- A* (AStarParams) ---
 planner_timeout: 0.5            # s of wall time per plan (the search gives up with "planner timed out")
@@ -57,6 +65,9 @@ current_filter_tau: 0.1         # s, first-order low-pass time constant of the c
 default_current_limit: 8.0      # A, used when /wheel_currents reports no positive limit
 progress_timeout: 4.0           # s: pushing without moving progress_distance in this time is a stall too
 progress_distance: 0.05         # m
+stuck_timeout: 8.0              # s: following, approaching or pushing without moving progress_distance in this long,
+                                #   whatever was commanded (turning, stopped by the look-ahead check), is stuck too:
+                                #   back off and replan (while pushing it is a stall of the object, reported)
 back_off_distance: 0.4          # m reversed after an aborted push, then replan
 back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached

@@ -248,4 +248,118 @@ size_t nearestIndex(const Path& path, const Eigen::Vector2d& p, size_t hint, dou
   return best;
 }
 
+bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction)
+{
+  bool inside = false, done = false;
+  Eigen::Vector2d entry(0.0, 0.0), last(0.0, 0.0);
+  for (size_t i = 1; i < path.size() && !done; ++i)
+  {
+    sampleSegment(path[i - 1], path[i], grid.resolution * 0.5,
+                  [&](const Eigen::Vector2d& p, double)
+                  {
+                    const bool in = object_id != 0 && grid.objectAt(p) == object_id;
+                    if (in && !inside)
+                    {
+                      entry = p;
+                    }
+                    if (in)
+                    {
+                      last = p;
+                    }
+                    done = inside && !in;
+                    inside = in;
+                    return !done;
+                  });
+  }
+  const Eigen::Vector2d crossing = last - entry;
+  if (crossing.norm() < grid.resolution)
+  {
+    return false;
+  }
+  Eigen::Vector2d d = crossing.normalized();
+  const PushLine line = pushLine(footprint, d);
+  double best = std::cos(snap_angle);
+  const size_t n = footprint.size();
+  for (size_t i = 0, j = n - 1; n >= 3 && i < n; j = i++)
+  {
+    const Eigen::Vector2d edge = footprint[i] - footprint[j];
+    if (edge.norm() < 2.0 * grid.resolution)
+    {
+      continue;
+    }
+    Eigen::Vector2d normal(edge.y(), -edge.x());
+    normal.normalize();
+    if ((0.5 * (footprint[i] + footprint[j]) - line.centroid).dot(normal) < 0.0)
+    {
+      normal = -normal;  // outward
+    }
+    // The robot behind this face pushes along -normal.
+    if (-normal.dot(crossing.normalized()) > best)
+    {
+      best = -normal.dot(crossing.normalized());
+      d = -normal;
+    }
+  }
+  *direction = d;
+  return true;
+}
+
+PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction)
+{
+  PushLine line;
+  line.direction = direction;
+  if (footprint.empty())
+  {
+    return line;
+  }
+  Eigen::Vector2d mean(0.0, 0.0), weighted(0.0, 0.0);
+  double area2 = 0.0;
+  for (size_t i = 0, j = footprint.size() - 1; i < footprint.size(); j = i++)
+  {
+    const double cross = footprint[j].x() * footprint[i].y() - footprint[i].x() * footprint[j].y();
+    area2 += cross;
+    weighted += cross * (footprint[j] + footprint[i]);
+    mean += footprint[i];
+  }
+  mean /= static_cast<double>(footprint.size());
+  line.centroid = std::abs(area2) > 1e-9 ? Eigen::Vector2d(weighted / (3.0 * area2)) : mean;
+  for (const auto& v : footprint)
+  {
+    const double s = (v - line.centroid).dot(direction);
+    line.front = std::max(line.front, s);
+    line.back = std::max(line.back, -s);
+  }
+  return line;
+}
+
+size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id)
+{
+  bool entered = false;
+  for (size_t i = 0; i < path.size(); ++i)
+  {
+    const bool in = object_id != 0 && grid.objectAt(path[i]) == object_id;
+    if (entered && !in)
+    {
+      return i;
+    }
+    entered = entered || in;
+    if (i + 1 < path.size() && !entered)
+    {
+      // A segment may cross the zone between two waypoints outside it.
+      sampleSegment(path[i], path[i + 1], grid.resolution * 0.5,
+                    [&](const Eigen::Vector2d& p, double)
+                    {
+                      entered = grid.objectAt(p) == object_id;
+                      return !entered;
+                    });
+      if (entered && grid.objectAt(path[i + 1]) != object_id)
+      {
+        return i + 1;
+      }
+    }
+  }
+  return path.size();
+}
+
 }  // namespace swipebot_planner

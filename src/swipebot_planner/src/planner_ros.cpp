@@ -1,5 +1,6 @@
 #include "swipebot_planner/planner_ros.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <geometry_msgs/Twist.h>
@@ -37,6 +38,10 @@ std::string NodeParams::validate() const
   {
     return "collision_check_distance and shortcut_max_segment must be >= 0";
   }
+  if (!(push_run_up >= 0.0) || !(push_lateral_tolerance > 0.0) || !(push_snap_angle >= 0.0))
+  {
+    return "push_run_up and push_snap_angle must be >= 0, push_lateral_tolerance > 0";
+  }
   return "";
 }
 
@@ -71,12 +76,17 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("failure_patience", n.failure_patience);
   get("collision_check_distance", n.collision_check_distance);
   get("shortcut_max_segment", n.shortcut_max_segment);
+  get("align_push", n.align_push);
+  get("push_run_up", n.push_run_up);
+  get("push_lateral_tolerance", n.push_lateral_tolerance);
+  get("push_snap_angle", n.push_snap_angle);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
   get("robot_radius", g.robot_radius);
   get("footprint_margin", g.footprint_margin);
   get("allow_unknown", g.allow_unknown);
+  get("allow_push", g.allow_push);
   AStarParams& a = c.astar;
   get("planner_timeout", a.timeout);
   get("start_escape_radius", a.start_escape_radius);
@@ -106,6 +116,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("default_current_limit", s.default_current_limit);
   get("progress_timeout", s.progress_timeout);
   get("progress_distance", s.progress_distance);
+  get("stuck_timeout", s.stuck_timeout);
   get("back_off_distance", s.back_off_distance);
   get("back_off_speed", s.back_off_speed);
   get("back_off_timeout", s.back_off_timeout);
@@ -185,6 +196,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     nh_(nh),
     tf_listener_(tf_buffer_),
     planner_(config.astar),
+    approach_planner_(config.astar),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor)
 {
@@ -293,6 +305,7 @@ void PlannerRos::goalCallback()
   pursuit_.reset();
   supervisor_.reset();
   planner_.invalidate();
+  push_dirs_.clear();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -428,18 +441,14 @@ bool PlannerRos::lookupPose(Pose2D* pose)
   }
 }
 
-bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
+PlanStatus PlannerRos::planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                Path* path)
 {
-  last_plan_time_ = now;
-  force_replan_ = false;
-  const Eigen::Vector2d start(pose.x, pose.y), goal(goal_.pose.position.x, goal_.pose.position.y);
-  const PlanResult result = planner_.plan(grid_, start, goal, [] { return !ros::ok(); });
-  last_status_ = result.status;
+  const PlanResult result = planner->plan(grid_, start, goal, [] { return !ros::ok(); });
   if (result.status != PlanStatus::kSuccess)
   {
-    return false;
+    return result.status;
   }
-  failing_since_ = ros::Time();
   Path raw = cellsToPath(grid_, result.cells);
   if (result.start_escaped)
   {
@@ -453,14 +462,82 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   {
     raw.back() = goal;
   }
-  path_ = shortcutPath(grid_, raw, config_.node.shortcut_max_segment);
-  if (!std::isfinite(pathCost(grid_, path_)))
+  *path = shortcutPath(grid_, raw, config_.node.shortcut_max_segment);
+  if (!std::isfinite(pathCost(grid_, *path)))
   {
-    path_ = raw;  // the exact start/goal points made a shortcut segment leave free space
+    *path = raw;  // the exact start/goal points made a shortcut segment leave free space
+  }
+  return PlanStatus::kSuccess;
+}
+
+bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
+{
+  last_plan_time_ = now;
+  force_replan_ = false;
+  const Eigen::Vector2d start(pose.x, pose.y), goal(goal_.pose.position.x, goal_.pose.position.y);
+  last_status_ = planPath(&planner_, start, goal, &path_);
+  if (last_status_ != PlanStatus::kSuccess)
+  {
+    return false;
+  }
+  failing_since_ = ros::Time();
+  if (config_.node.align_push)
+  {
+    alignPush(start);
   }
   pursuit_.setPath(path_);
   plan_pub_.publish(toMsg(path_, config_.node.global_frame, now));
   return true;
+}
+
+void PlannerRos::alignPush(const Eigen::Vector2d& robot)
+{
+  const double radius = config_.grid.robot_radius;
+  const uint32_t id = nextPushTarget(grid_, path_, radius).object_id;
+  const auto object = std::find_if(objects_.begin(), objects_.end(),
+                                   [id](const swipebot_msgs::SemanticObject& o) { return id != 0 && o.id == id; });
+  if (object == objects_.end())
+  {
+    return;
+  }
+  const MovableObject movable = fromMsg(*object);
+  if (push_dirs_.count(id) == 0)
+  {
+    Eigen::Vector2d direction;
+    if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction))
+    {
+      return;
+    }
+    push_dirs_[id] = direction;
+  }
+  const PushLine line = pushLine(movable.footprint, push_dirs_[id]);
+  const Eigen::Vector2d& d = line.direction;
+  const Eigen::Vector2d run_up = line.centroid - d * (line.back + radius + config_.node.push_run_up);
+  const Eigen::Vector2d through = line.centroid + d * (line.front + radius);  // robot centre past the rear face
+  Path rest(path_.begin() + static_cast<std::ptrdiff_t>(std::min(zoneExitIndex(grid_, path_, id), path_.size() - 1)),
+            path_.end());
+  const double along = (robot - line.centroid).dot(d);
+  const double lateral = (robot - line.centroid - along * d).norm();
+  Path aligned;
+  if (lateral <= config_.node.push_lateral_tolerance && along >= (run_up - line.centroid).dot(d) - 0.05)
+  {
+    aligned = { robot };  // lined up: push on through the (current) centroid
+  }
+  else
+  {
+    const Path run = { run_up, through };
+    const uint32_t at_run_up = grid_.objectAt(run_up);
+    if (at_run_up != 0 || !std::isfinite(pathCost(grid_, run)) ||
+        planPath(&approach_planner_, robot, run_up, &aligned) != PlanStatus::kSuccess ||
+        (aligned.back() - run_up).norm() > 1e-6)
+    {
+      ROS_WARN_THROTTLE(2.0, "planner: cannot line up behind object %u, pushing along the plan", id);
+      return;
+    }
+  }
+  aligned.push_back(through);
+  aligned.insert(aligned.end(), rest.begin(), rest.end());
+  path_ = std::move(aligned);
 }
 
 void PlannerRos::controlCallback(const ros::TimerEvent&)
@@ -569,6 +646,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   else if (!decision_.reason.empty() && decision_.mode == Mode::kBackingOff && decision_.reason != last_failure_)
   {
+    push_dirs_.clear();  // line up afresh after backing off
     last_failure_ = decision_.reason;
     ROS_WARN("planner: backing off: %s", last_failure_.c_str());
   }

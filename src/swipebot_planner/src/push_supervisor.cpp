@@ -43,9 +43,9 @@ std::string SupervisorParams::validate() const
   {
     return "default_current_limit must be > 0";
   }
-  if (!(progress_timeout > 0.0) || !(progress_distance >= 0.0))
+  if (!(progress_timeout > 0.0) || !(progress_distance >= 0.0) || !(stuck_timeout > 0.0))
   {
-    return "progress_timeout must be > 0, progress_distance >= 0";
+    return "progress_timeout and stuck_timeout must be > 0, progress_distance >= 0";
   }
   if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
   {
@@ -73,6 +73,17 @@ void PushSupervisor::resetProgress(const Observation& obs)
   progress_time_ = obs.now;
 }
 
+bool PushSupervisor::stuck(const Observation& obs)
+{
+  if ((obs.position - stuck_position_).norm() >= params_.progress_distance)
+  {
+    stuck_position_ = obs.position;
+    stuck_time_ = obs.now;
+    return false;
+  }
+  return obs.now - stuck_time_ >= params_.stuck_timeout;
+}
+
 bool PushSupervisor::stalled(const Observation& obs)
 {
   if (!obs.driving || (obs.position - progress_position_).norm() >= params_.progress_distance)
@@ -81,6 +92,15 @@ bool PushSupervisor::stalled(const Observation& obs)
     return false;
   }
   return obs.now - progress_time_ >= params_.progress_timeout;
+}
+
+double PushSupervisor::noProgressSince(const Observation& obs)
+{
+  if (stalled(obs))
+  {
+    return progress_time_;
+  }
+  return stuck(obs) ? stuck_time_ : -1.0;
 }
 
 Decision PushSupervisor::backOff(const Observation& obs, const std::string& reason, bool report)
@@ -94,6 +114,8 @@ Decision PushSupervisor::backOff(const Observation& obs, const std::string& reas
   d.reverse = true;
   back_off_start_ = obs.position;
   back_off_time_ = obs.now;
+  stuck_position_ = obs.position;
+  stuck_time_ = obs.now;
   over_since_ = -1.0;
   return d;
 }
@@ -141,6 +163,14 @@ Decision PushSupervisor::update(const Observation& obs)
 {
   const double dt = last_now_ < 0.0 ? 0.0 : std::max(0.0, obs.now - last_now_);
   last_now_ = obs.now;
+  const bool moving_mode = mode_ == Mode::kFollowing || mode_ == Mode::kApproaching || mode_ == Mode::kPushing;
+  if (!moving_mode || dt > 1.0)
+  {
+    // Not trying to move, or the node held the robot (stale inputs) between two observations: the stuck
+    // clock starts afresh.
+    stuck_position_ = obs.position;
+    stuck_time_ = obs.now;
+  }
   if (obs.currents_valid)
   {
     const double alpha = params_.current_filter_tau > 0.0 ? dt / (params_.current_filter_tau + dt) : 1.0;
@@ -210,23 +240,28 @@ Decision PushSupervisor::update(const Observation& obs)
     {
       over_since_ = -1.0;
     }
-    if (stalled(obs))
+    const double since = noProgressSince(obs);
+    if (since >= 0.0)
     {
       char reason[128];
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while pushing",
-                    params_.progress_distance, obs.now - progress_time_);
+                    params_.progress_distance, obs.now - since);
       return backOff(obs, reason, true);
     }
   }
-  else if ((mode_ == Mode::kFollowing || mode_ == Mode::kApproaching) && obs.has_path && stalled(obs))
+  else if ((mode_ == Mode::kFollowing || mode_ == Mode::kApproaching) && obs.has_path)
   {
-    // Stuck against something that is not an object being pushed (e.g. a corner cut too close): back off
-    // and replan, reporting nothing.
-    char reason[128];
-    std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while %s", params_.progress_distance,
-                  obs.now - progress_time_, modeName(mode_));
-    pushed_object_ = 0;
-    return backOff(obs, reason, false);
+    // Stuck against something that is not an object being pushed (e.g. a corner cut too close), or turning /
+    // stopped in place without getting anywhere: back off and replan, reporting nothing.
+    const double since = noProgressSince(obs);
+    if (since >= 0.0)
+    {
+      char reason[128];
+      std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while %s", params_.progress_distance,
+                    obs.now - since, modeName(mode_));
+      pushed_object_ = 0;
+      return backOff(obs, reason, false);
+    }
   }
   return classify(obs);
 }

@@ -199,7 +199,32 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
   }
   // Zones: a cell near two footprints belongs to the nearer one.
   std::vector<float> zone_distance;
-  for (const MovableObject& object : movable)
+  const int reach = static_cast<int>(std::ceil(params.robot_radius / costs.resolution));
+  const double reach2 = params.robot_radius * params.robot_radius;
+  // True when a lethal cell that is not this object's own (farther than footprint_margin from its footprint)
+  // lies closer than robot_radius to c: the robot centre at c would touch it.
+  const auto touchesForeign = [&](const Cell& c, const MovableObject& object)
+  {
+    const Eigen::Vector2d p = costs.cellCenter(c);
+    for (int dy = -reach; dy <= reach; ++dy)
+    {
+      for (int dx = -reach; dx <= reach; ++dx)
+      {
+        const Cell n{ c.x + dx, c.y + dy };
+        if (!costs.contains(n) || costs.at(n) != kCostLethal)
+        {
+          continue;
+        }
+        const Eigen::Vector2d q = costs.cellCenter(n);
+        if ((q - p).squaredNorm() < reach2 && distanceToPolygon(q, object.footprint) > params.footprint_margin)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  for (const MovableObject& object : params.allow_push ? movable : std::vector<MovableObject>())
   {
     if (object.footprint.empty() || grid.zone_charge.size() > 65535)
     {
@@ -225,10 +250,10 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
                       }
                       zone_distance[idx] = static_cast<float>(d);
                       grid.zone[idx] = k;
-                      grid.factor[idx] = 1.0f;
+                      grid.factor[idx] = raw >= kCostInscribed && touchesForeign(c, object) ? kBlocked : 1.0f;
                     });
   }
-  for (const MovableObject& object : blocked_objects)
+  const auto block = [&](const MovableObject& object)
   {
     forEachCellNear(costs, object.footprint, params.robot_radius,
                     [&](const Cell& c, double)
@@ -237,7 +262,12 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
                       grid.zone[idx] = 0;
                       grid.factor[idx] = kBlocked;
                     });
+  };
+  if (!params.allow_push)
+  {
+    std::for_each(movable.begin(), movable.end(), block);
   }
+  std::for_each(blocked_objects.begin(), blocked_objects.end(), block);
   return grid;
 }
 

@@ -49,6 +49,32 @@ ZoneEntry nextPushTarget(const SearchGrid& grid, const Path& path, double min_in
  */
 bool blockedAhead(const SearchGrid& grid, const Path& path, size_t from, double distance, uint32_t pushed_object);
 
+/** A straight push of a movable object through its centroid. */
+struct PushLine
+{
+  Eigen::Vector2d centroid{ 0.0, 0.0 };   // m, map frame: area centroid of the footprint
+  Eigen::Vector2d direction{ 1.0, 0.0 };  // unit push direction
+  double back = 0.0;                      // m from the centroid to the footprint's rear along -direction
+  double front = 0.0;                     // m from the centroid to the footprint's front along direction
+};
+
+/**
+ * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
+ * snapped to the push direction against the nearest footprint face (edges of at least two cells) when within
+ * snap_angle (rad): pushing square onto a face keeps a box from turning. False when the path does not cross.
+ */
+bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction);
+
+/** The push of footprint through its centroid along direction (unit). */
+PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);
+
+/**
+ * Index of the first waypoint after the path has entered object_id's zone and left it again (path.size()
+ * when it ends inside, or never enters).
+ */
+size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id);
+
 /** Index of the path point nearest to p, searched from `hint` on for at most `window` metres. */
 size_t nearestIndex(const Path& path, const Eigen::Vector2d& p, size_t hint, double window);
 

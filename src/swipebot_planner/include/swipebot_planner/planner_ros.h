@@ -45,6 +45,10 @@ struct NodeParams
   double failure_patience = 1.0;          // s a plan may keep failing (costmap catching up) before the goal aborts
   double collision_check_distance = 0.6;  // m of path ahead checked for lethal cells
   double shortcut_max_segment = 2.0;      // m, longest straight segment of path post-processing
+  bool align_push = true;                 // approach a pushed object from behind, push through its centroid
+  double push_run_up = 0.35;              // m of straight run-up on the push line before the object's zone
+  double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
+  double push_snap_angle = 0.5;           // rad: push directions this close to a face normal push square onto it
   std::string validate() const;
 };
 
@@ -89,6 +93,14 @@ private:
   bool lookupPose(Pose2D* pose);
   /** Plan from the robot to the goal; false when the plan failed (status in last_status_). */
   bool replan(const Pose2D& pose, const ros::Time& now);
+  /** A* from start to goal, shortcut, from the exact start (and goal unless it escaped); status on failure. */
+  PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
+  /**
+   * Replace the crossing of the next pushed object's zone in path_ by a straight push through its centroid,
+   * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line
+   * already. Leaves path_ as it is when there is no such object or no way to line up.
+   */
+  void alignPush(const Eigen::Vector2d& robot);
   void finish(bool success, const std::string& text);
   void stopRobot();
   void publishCommand(const Velocity2D& cmd);
@@ -106,6 +118,8 @@ private:
   ros::Timer timer_;
 
   AStarPlanner planner_;
+  AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
+  std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
 

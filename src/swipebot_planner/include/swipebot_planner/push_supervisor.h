@@ -32,6 +32,8 @@ struct SupervisorParams
   double default_current_limit = 8.0;  // A, used when the message's limit is not positive
   double progress_timeout = 4.0;       // s: pushing without moving progress_distance in this time stalls too
   double progress_distance = 0.05;     // m
+  double stuck_timeout = 8.0;          // s: following/approaching/pushing without moving progress_distance in this
+                                       //   time, whatever was commanded (turning, stopped by the look-ahead check)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -94,6 +96,10 @@ private:
   void resetProgress(const Observation& obs);
   /** True when asked to drive but moved less than progress_distance for progress_timeout. */
   bool stalled(const Observation& obs);
+  /** True when moved less than progress_distance for stuck_timeout, whatever was commanded. */
+  bool stuck(const Observation& obs);
+  /** Start time of the no-progress run that stalled (driving) or got stuck, -1 when neither. */
+  double noProgressSince(const Observation& obs);
   Decision classify(const Observation& obs);
 
   SupervisorParams params_;
@@ -105,6 +111,8 @@ private:
   double over_peak_ = 0.0;
   Eigen::Vector2d progress_position_{ 0.0, 0.0 };
   double progress_time_ = 0.0;
+  Eigen::Vector2d stuck_position_{ 0.0, 0.0 };
+  double stuck_time_ = 0.0;
   Eigen::Vector2d back_off_start_{ 0.0, 0.0 };
   double back_off_time_ = 0.0;
 };

@@ -75,6 +75,7 @@ struct SearchGridParams
   double robot_radius = 0.25;     // m: an object's zone is its footprint dilated by this
   double footprint_margin = 0.1;  // m: lethal cells farther than this from a footprint stay lethal in its zone
   bool allow_unknown = false;     // unknown cells traversable (at the highest non-lethal cost)
+  bool allow_push = true;         // false: the lethal baseline, every movable object is blocked (no zones)
   std::string validate() const;   // empty when valid, else the reason
 };
 
@@ -124,8 +125,10 @@ float stepFactor(uint8_t cost, const SearchGridParams& params);
 /**
  * Build the search grid: costs -> factors; each movable object's footprint dilated by the robot radius
  * becomes its zone (step factor 1 inside: the push cost replaces the inflated cost there; lethal cells
- * farther than footprint_margin from the footprint -- walls -- stay blocked); blocked_objects (e.g. those
- * found too heavy, before the costmap has caught up) are rasterised as blocked with the same dilation.
+ * farther than footprint_margin from the footprint -- walls, other obstacles -- stay blocked, and so does a
+ * zone cell closer than robot_radius to one of them: the robot centre there would touch that obstacle, not
+ * just the object); blocked_objects (e.g. those found too heavy, before the costmap has caught up) are
+ * rasterised as blocked with the same dilation. With allow_push false every movable object is blocked too.
  */
 SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObject>& movable,
                            const std::vector<MovableObject>& blocked_objects, const SearchGridParams& params);

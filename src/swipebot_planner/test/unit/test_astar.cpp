@@ -393,6 +393,69 @@ TEST(PathTools, BlockedAheadIgnoresOnlyThePushedObject)
   EXPECT_EQ(nextPushTarget(grid, { { 1.85, 1.2 }, { 1.0, 1.2 } }, 0.25).object_id, 0u);
 }
 
+TEST(SearchGrid, LethalBaselineBlocksMovableObjects)
+{
+  // A box across the whole corridor: pushable it is the way through; with allow_push false there is none.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.25, 3.2, 2.25, 2.0);
+  markLethal(&costs, b, 0.25);
+  SearchGridParams params;
+  AStarPlanner planner;
+  const SearchGrid push = buildSearchGrid(costs, { b }, {}, params);
+  EXPECT_EQ(planner.plan(push, Eigen::Vector2d(0.5, 1.25), Eigen::Vector2d(5.5, 1.25)).status, PlanStatus::kSuccess);
+  params.allow_push = false;
+  const SearchGrid lethal = buildSearchGrid(costs, { b }, {}, params);
+  EXPECT_EQ(lethal.zone_object.size(), 1u);  // no zones
+  EXPECT_EQ(lethal.objectAt(Eigen::Vector2d(3.0, 1.25)), 0u);
+  EXPECT_FALSE(lethal.factor[lethal.index(Cell{ 60, 25 })] < kBlocked);
+  EXPECT_EQ(planner.plan(lethal, Eigen::Vector2d(0.5, 1.25), Eigen::Vector2d(5.5, 1.25)).status, PlanStatus::kNoPath);
+}
+
+TEST(SearchGrid, ZoneCellsTouchingAnotherObstacleStayBlocked)
+{
+  // A box with a lethal barrel 0.2 m above it: zone cells closer than the robot radius to the barrel stay
+  // blocked (the robot there would hit the barrel), those below the box stay free.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.6, 3.2, 1.0, 2.0);
+  const MovableObject barrel = box(0, 2.8, 1.2, 3.2, 1.6, 0.0);
+  markLethal(&costs, b, 0.25);
+  markLethal(&costs, barrel, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  Cell between, below;
+  ASSERT_TRUE(grid.worldToCell(Eigen::Vector2d(2.7, 1.1), &between));
+  ASSERT_TRUE(grid.worldToCell(Eigen::Vector2d(2.7, 0.52), &below));
+  EXPECT_EQ(grid.zone_object[grid.zoneAt(between)], 5u);
+  EXPECT_FALSE(grid.factorAt(between) < kBlocked);
+  EXPECT_EQ(grid.factorAt(below), 1.0f);
+}
+
+TEST(PathTools, PushLineGoesThroughTheCentroidSquareOntoAFace)
+{
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.8, 3.2, 1.4, 2.0);
+  markLethal(&costs, b, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  // The plan crosses the box slightly diagonally, near its upper corner.
+  const Path path = { { 1.5, 1.2 }, { 3.6, 1.45 }, { 5.0, 1.45 } };
+  Eigen::Vector2d d;
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d));
+  EXPECT_NEAR(d.x(), 1.0, 1e-9);  // square onto the box's left face
+  EXPECT_NEAR(d.y(), 0.0, 1e-9);
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.0, &d));  // no snapping: the crossing itself
+  EXPECT_GT(d.y(), 0.05);
+  EXPECT_NEAR(d.norm(), 1.0, 1e-9);
+  const PushLine line = pushLine(b.footprint, Eigen::Vector2d(1.0, 0.0));
+  EXPECT_NEAR(line.centroid.x(), 3.0, 1e-9);
+  EXPECT_NEAR(line.centroid.y(), 1.1, 1e-9);
+  EXPECT_NEAR(line.back, 0.2, 1e-9);
+  EXPECT_NEAR(line.front, 0.2, 1e-9);
+  EXPECT_FALSE(pushDirection(grid, { { 1.0, 1.2 }, { 1.5, 1.2 } }, 5, b.footprint, 0.5, &d));  // never crosses
+  // The first waypoint after the crossing; a path ending inside the zone has none.
+  EXPECT_EQ(zoneExitIndex(grid, path, 5), 1u);  // the first segment crosses the zone
+  EXPECT_EQ(zoneExitIndex(grid, { { 1.5, 1.2 }, { 3.0, 1.2 } }, 5), 2u);
+  EXPECT_EQ(zoneExitIndex(grid, { { 1.5, 1.2 }, { 2.7, 1.2 }, { 3.0, 1.2 }, { 3.6, 1.2 } }, 5), 3u);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -196,14 +196,47 @@ TEST(PushSupervisor, StuckWhileFollowingBacksOffWithoutReporting)
   EXPECT_EQ(d.mode, Mode::kBackingOff);
   EXPECT_FALSE(d.report_too_heavy);
   EXPECT_NE(d.reason.find("while following"), std::string::npos) << d.reason;
-  // Turning on the spot (not driving) is not a stall.
+  // Turning on the spot (not driving) is not a stall ... until it has gone on for stuck_timeout without the
+  // robot getting anywhere (e.g. held by the look-ahead check): then it backs off too.
   PushSupervisor turning;
   o.now = 0.0;
   o.driving = false;
-  for (; o.now < 10.0; o.now += 0.05)
+  for (; o.now < turning.params().stuck_timeout - 0.1; o.now += 0.05)
   {
     EXPECT_EQ(turning.update(o).mode, Mode::kFollowing);
   }
+  for (; o.now < turning.params().stuck_timeout + 0.5 && d.mode != Mode::kBackingOff; o.now += 0.05)
+  {
+    d = turning.update(o);
+  }
+  EXPECT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_FALSE(d.report_too_heavy);
+  // A gap in the observations (the node held the robot on stale inputs) restarts the clock.
+  PushSupervisor held;
+  o.now = 0.0;
+  held.update(o);
+  o.now = 7.0;
+  EXPECT_EQ(held.update(o).mode, Mode::kFollowing);
+  o.now = 7.05;
+  EXPECT_EQ(held.update(o).mode, Mode::kFollowing);
+}
+
+TEST(PushSupervisor, StuckWhilePushingWithoutDrivingIsAStallOfTheObject)
+{
+  // Pushing, but the look-ahead check keeps stopping the robot: no motion for stuck_timeout reports it.
+  PushSupervisor sup;
+  Observation o = pushingObs(0.0, 1.0, 1.0);
+  o.driving = false;
+  Decision d;
+  for (; o.now < 20.0 && d.mode != Mode::kBackingOff; o.now += 0.05)
+  {
+    d = sup.update(o);
+  }
+  EXPECT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_TRUE(d.report_too_heavy);
+  EXPECT_EQ(d.heavy_object, 7u);
+  EXPECT_NEAR(o.now, sup.params().stuck_timeout, 0.2);
+  EXPECT_NE(d.reason.find("while pushing"), std::string::npos) << d.reason;
 }
 
 int main(int argc, char** argv)
