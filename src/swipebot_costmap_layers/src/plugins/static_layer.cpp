@@ -80,13 +80,20 @@ void StaticLayer::consumeScans()
     {
       continue;
     }
+    // Clear along every ray first, then mark every return: a ray grazing a wall passes through
+    // the wall's cells just before its own end point and would erase its neighbours' returns.
     for (std::size_t k = 0; k < scan.ends.size(); ++k)
     {
       int ei, ej;
-      const bool end_in = grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej);
+      grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej);
       raytraceLine(grid_, oi, oj, ei, ej, std::abs(ei - oi) + std::abs(ej - oj) + 1,
                    [&](int i, int j) { hits_[grid_.index(i, j)] = 0; });
-      if (scan.hit[k] && end_in && !world.inRobotFootprint(scan.ends[k].x, scan.ends[k].y))
+    }
+    for (std::size_t k = 0; k < scan.ends.size(); ++k)
+    {
+      int ei, ej;
+      if (scan.hit[k] && grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej) &&
+          !world.inRobotFootprint(scan.ends[k].x, scan.ends[k].y))
       {
         hits_[grid_.index(ei, ej)] = 1;
       }

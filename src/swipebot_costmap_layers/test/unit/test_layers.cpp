@@ -287,3 +287,21 @@ TEST(Tracker, LidarCompletesAPartlySeenObjectButNotItsNeighbours)
   EXPECT_LT(s.cost(0.53, 0.0), kInscribedInflatedObstacle) << "the face is movable, not inscribed";
   EXPECT_EQ(s.cost(0.0, 0.48), kLethalObstacle) << "the unseen neighbour is an unknown obstacle";
 }
+
+TEST(StaticLayer, GrazingRaysDoNotEraseAWall)
+{
+  // A corridor wall seen at shallow angles: each ray passes through the wall's cells just before
+  // its own end point; the wall must stay lethal cell after cell, scan after scan.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { wall(-1.0, -1.2, 8.0, -1.09) };
+  for (int k = 0; k < 3; ++k)
+  {
+    s.scan(scene);
+  }
+  s.costmap.update();
+  for (double x = 0.5; x <= 3.0; x += 0.05)
+  {
+    EXPECT_EQ(s.cost(x + 0.025, -1.08), kLethalObstacle) << "x = " << x;
+  }
+}
