@@ -75,7 +75,7 @@ def scene_points():
     return pts, labels
 
 
-def cloud_msg(stamp, with_label=True):
+def cloud_msg(stamp, with_label=True, frame="camera_color_optical_frame"):
     pts, labels = scene_points()
     opt = (pts - CAM_T) @ R_MAP_OPT  # = R_MAP_OPT^T (p - t), row-wise
     n = len(opt)
@@ -85,7 +85,7 @@ def cloud_msg(stamp, with_label=True):
     rec["confidence"] = 1.0
     msg = PointCloud2()
     msg.header.stamp = stamp
-    msg.header.frame_id = "camera_color_optical_frame"
+    msg.header.frame_id = frame
     msg.height, msg.width = 1, n
     names = ["x", "y", "z", "label", "confidence"] if with_label else ["x", "y", "z"]
     types = [PointField.FLOAT32] * 3 + [PointField.UINT32, PointField.FLOAT32]
@@ -135,6 +135,7 @@ class TestCostmapNode(unittest.TestCase):
         cls.latest = {}
         cls.lock = threading.Lock()
         cls.with_label = True
+        cls.frame = "camera_color_optical_frame"
         cls.tf_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
         cls.tf_pub.publish(static_tf())
         cls.cloud_pub = rospy.Publisher("/segmentation/points", PointCloud2, queue_size=1)
@@ -152,7 +153,7 @@ class TestCostmapNode(unittest.TestCase):
     @classmethod
     def feed(cls, _event):
         stamp = rospy.Time.now()
-        cls.cloud_pub.publish(cloud_msg(stamp, cls.with_label))
+        cls.cloud_pub.publish(cloud_msg(stamp, cls.with_label, cls.frame))
         cls.scan_pub.publish(scan_msg(stamp))
 
     def wait_for(self, predicate, what, timeout=15.0):
@@ -203,6 +204,15 @@ class TestCostmapNode(unittest.TestCase):
         s = self.wait_for(lambda s: "combined" in s, "an update after a cloud without label field")
         self.assertEqual(cell(s["combined"], WALL_X + 0.01, 0.5), 100)
         type(self).with_label = True
+
+    def test_2b_cloud_without_transform_is_dropped_node_keeps_running(self):
+        type(self).frame = "no_such_frame"  # waits transform_timeout, then drops (throttled warning)
+        rospy.sleep(0.6)
+        with self.lock:
+            self.latest.pop("combined", None)
+        s = self.wait_for(lambda s: "combined" in s, "an update after clouds without a transform")
+        self.assertEqual(cell(s["combined"], WALL_X + 0.01, 0.5), 100)
+        type(self).frame = "camera_color_optical_frame"
 
     def test_3_too_heavy_becomes_lethal(self):
         s = self.wait_for(self.box_seen, "the box")
