@@ -20,7 +20,7 @@ collision_check_distance: 0.6   # m of path ahead checked for lethal/unknown cel
 shortcut_max_segment: 2.0       # m, longest straight segment of the cost-safe shortcutting (0 = unbounded)
 align_push: true                # approach the object to push from behind (pre-push pose, A*), then push straight
                                 #   through its centroid along the direction the plan crosses it (snapped to a face)
-push_run_up: 0.35               # m of straight run-up on the push line before the object's zone (pre-push pose)
+push_run_up: 0.5                # m of straight run-up on the push line before the object's zone (pre-push pose)
 push_lateral_tolerance: 0.1     # m: the robot this close to the push line (and behind its start) pushes on along it;
                                 #   farther off (the object slid or turned away) it lines up again
 push_snap_angle: 0.5            # rad: a push direction this close to a footprint face's normal pushes square onto it

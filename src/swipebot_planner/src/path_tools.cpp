@@ -277,28 +277,45 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
   {
     return false;
   }
+  // Faces from the footprint's minimum-area bounding rectangle (rotating calipers over its edges): robust
+  // to hulls of many short edges, as perception delivers them.
   Eigen::Vector2d d = crossing.normalized();
-  const PushLine line = pushLine(footprint, d);
-  double best = std::cos(snap_angle);
-  const size_t n = footprint.size();
-  for (size_t i = 0, j = n - 1; n >= 3 && i < n; j = i++)
+  double best_area = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d axis(1.0, 0.0);
+  for (size_t i = 0, j = footprint.size() - 1; footprint.size() >= 3 && i < footprint.size(); j = i++)
   {
     const Eigen::Vector2d edge = footprint[i] - footprint[j];
-    if (edge.norm() < 2.0 * grid.resolution)
+    if (edge.norm() < 1e-6)
     {
       continue;
     }
-    Eigen::Vector2d normal(edge.y(), -edge.x());
-    normal.normalize();
-    if ((0.5 * (footprint[i] + footprint[j]) - line.centroid).dot(normal) < 0.0)
+    const Eigen::Vector2d u = edge.normalized(), v(-u.y(), u.x());
+    double u0 = kInf, u1 = -kInf, v0 = kInf, v1 = -kInf;
+    for (const auto& q : footprint)
     {
-      normal = -normal;  // outward
+      u0 = std::min(u0, q.dot(u));
+      u1 = std::max(u1, q.dot(u));
+      v0 = std::min(v0, q.dot(v));
+      v1 = std::max(v1, q.dot(v));
     }
-    // The robot behind this face pushes along -normal.
-    if (-normal.dot(crossing.normalized()) > best)
+    if ((u1 - u0) * (v1 - v0) < best_area)
     {
-      best = -normal.dot(crossing.normalized());
-      d = -normal;
+      best_area = (u1 - u0) * (v1 - v0);
+      axis = u;
+    }
+  }
+  if (std::isfinite(best_area))
+  {
+    const Eigen::Vector2d along = crossing.normalized();
+    const Eigen::Vector2d normal(-axis.y(), axis.x());
+    double best = std::cos(snap_angle);
+    for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
+    {
+      if (face.dot(along) > best)
+      {
+        best = face.dot(along);
+        d = face;
+      }
     }
   }
   *direction = d;
@@ -331,6 +348,24 @@ PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Ve
     line.back = std::max(line.back, -s);
   }
   return line;
+}
+
+double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& normal,
+                         double max_shift)
+{
+  const double step = 0.5 * grid.resolution;
+  for (int k = 0; k * step <= max_shift + 1e-9; ++k)
+  {
+    for (const double o : { k * step, -k * step })
+    {
+      Cell c;
+      if (grid.worldToCell(p + o * normal, &c) && grid.factorAt(c) < kBlocked && grid.zoneAt(c) == 0)
+      {
+        return o;
+      }
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id)

@@ -306,6 +306,7 @@ void PlannerRos::goalCallback()
   supervisor_.reset();
   planner_.invalidate();
   push_dirs_.clear();
+  lined_up_.clear();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -509,29 +510,39 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
       return;
     }
     push_dirs_[id] = direction;
+    ROS_INFO("planner: lining up behind object %u, push direction (%.2f, %.2f)", id, direction.x(), direction.y());
   }
   const PushLine line = pushLine(movable.footprint, push_dirs_[id]);
   const Eigen::Vector2d& d = line.direction;
-  const Eigen::Vector2d run_up = line.centroid - d * (line.back + radius + config_.node.push_run_up);
-  const Eigen::Vector2d through = line.centroid + d * (line.front + radius);  // robot centre past the rear face
+  const Eigen::Vector2d normal(-d.y(), d.x());
+  // The pre-push pose, slid sideways off blocked cells (the perceived footprint of a box along a wall takes
+  // in wall points, which pulls its centroid into the wall's inscribed band).
+  const Eigen::Vector2d behind = line.centroid - d * (line.back + radius + config_.node.push_run_up);
+  const double offset = freeLateralOffset(grid_, behind, normal, radius);
+  const Eigen::Vector2d centre = line.centroid + (std::isfinite(offset) ? offset : 0.0) * normal;
+  const Eigen::Vector2d run_up = behind + (centre - line.centroid);
+  const Eigen::Vector2d through = centre + d * (line.front + radius);  // robot centre past the rear face
   Path rest(path_.begin() + static_cast<std::ptrdiff_t>(std::min(zoneExitIndex(grid_, path_, id), path_.size() - 1)),
             path_.end());
-  const double along = (robot - line.centroid).dot(d);
-  const double lateral = (robot - line.centroid - along * d).norm();
+  const double along = (robot - centre).dot(d);
+  const double lateral = std::abs((robot - centre).dot(normal));
+  // Hysteresis: once lined up, centroid noise of up to twice the tolerance does not send the robot back.
+  const double tolerance = config_.node.push_lateral_tolerance * (lined_up_.count(id) ? 2.0 : 1.0);
   Path aligned;
-  if (lateral <= config_.node.push_lateral_tolerance && along >= (run_up - line.centroid).dot(d) - 0.05)
+  if (lateral <= tolerance && along >= (run_up - centre).dot(d) - 0.05)
   {
     aligned = { robot };  // lined up: push on through the (current) centroid
+    lined_up_.insert(id);
   }
   else
   {
-    const Path run = { run_up, through };
-    const uint32_t at_run_up = grid_.objectAt(run_up);
-    if (at_run_up != 0 || !std::isfinite(pathCost(grid_, run)) ||
-        planPath(&approach_planner_, robot, run_up, &aligned) != PlanStatus::kSuccess ||
-        (aligned.back() - run_up).norm() > 1e-6)
+    lined_up_.erase(id);
+    const PlanStatus status =
+        std::isfinite(offset) ? planPath(&approach_planner_, robot, run_up, &aligned) : PlanStatus::kGoalOccupied;
+    if (status != PlanStatus::kSuccess || (aligned.back() - run_up).norm() > 1e-6)
     {
-      ROS_WARN_THROTTLE(2.0, "planner: cannot line up behind object %u, pushing along the plan", id);
+      ROS_WARN_THROTTLE(2.0, "planner: cannot line up behind object %u at (%.2f, %.2f) (%s), pushing along the plan",
+                        id, run_up.x(), run_up.y(), toString(status));
       return;
     }
   }
@@ -647,6 +658,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   else if (!decision_.reason.empty() && decision_.mode == Mode::kBackingOff && decision_.reason != last_failure_)
   {
     push_dirs_.clear();  // line up afresh after backing off
+    lined_up_.clear();
     last_failure_ = decision_.reason;
     ROS_WARN("planner: backing off: %s", last_failure_.c_str());
   }

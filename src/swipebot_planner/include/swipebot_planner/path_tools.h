@@ -60,14 +60,21 @@ struct PushLine
 
 /**
  * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
- * snapped to the push direction against the nearest footprint face (edges of at least two cells) when within
- * snap_angle (rad): pushing square onto a face keeps a box from turning. False when the path does not cross.
+ * snapped to the nearest face normal of the footprint's minimum-area bounding rectangle when within snap_angle
+ * (rad): pushing square onto a face keeps a box from turning. False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction);
 
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);
+
+/**
+ * The smallest lateral offset o (|o| <= max_shift, half-cell steps) that puts p + o * normal on a traversable
+ * cell outside every zone: slides a pre-push pose off a wall's inscribed band. NaN when there is none.
+ */
+double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& normal,
+                         double max_shift);
 
 /**
  * Index of the first waypoint after the path has entered object_id's zone and left it again (path.size()

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ struct NodeParams
   double collision_check_distance = 0.6;  // m of path ahead checked for lethal cells
   double shortcut_max_segment = 2.0;      // m, longest straight segment of path post-processing
   bool align_push = true;                 // approach a pushed object from behind, push through its centroid
-  double push_run_up = 0.35;              // m of straight run-up on the push line before the object's zone
+  double push_run_up = 0.5;               // m of straight run-up on the push line before the object's zone
   double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
   double push_snap_angle = 0.5;           // rad: push directions this close to a face normal push square onto it
   std::string validate() const;
@@ -120,6 +121,7 @@ private:
   AStarPlanner planner_;
   AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
+  std::set<uint32_t> lined_up_;                    // objects the robot is lined up behind (hysteresis)
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
 

@@ -450,6 +450,12 @@ TEST(PathTools, PushLineGoesThroughTheCentroidSquareOntoAFace)
   EXPECT_NEAR(line.back, 0.2, 1e-9);
   EXPECT_NEAR(line.front, 0.2, 1e-9);
   EXPECT_FALSE(pushDirection(grid, { { 1.0, 1.2 }, { 1.5, 1.2 } }, 5, b.footprint, 0.5, &d));  // never crosses
+  // A pre-push pose in the wall's inscribed band slides up to the nearest free cell outside the zone.
+  const double offset = freeLateralOffset(grid, { 2.0, 0.45 }, { 0.0, 1.0 }, 0.25);
+  EXPECT_GT(offset, 0.0);
+  EXPECT_LE(offset, 0.1);
+  EXPECT_DOUBLE_EQ(freeLateralOffset(grid, { 2.0, 1.1 }, { 0.0, 1.0 }, 0.25), 0.0);
+  EXPECT_TRUE(std::isnan(freeLateralOffset(grid, { 2.0, 0.1 }, { 0.0, 1.0 }, 0.1)));  // deep in the wall
   // The first waypoint after the crossing; a path ending inside the zone has none.
   EXPECT_EQ(zoneExitIndex(grid, path, 5), 1u);  // the first segment crosses the zone
   EXPECT_EQ(zoneExitIndex(grid, { { 1.5, 1.2 }, { 3.0, 1.2 } }, 5), 2u);
