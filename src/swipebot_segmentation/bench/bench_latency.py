@@ -6,7 +6,8 @@ CameraInfo, inference at the node's input size (default 320x240), back-projectio
 cloud_stride 2, packing of the PointCloud2 / labels / overlay messages and their serialisation
 (what rospy.publish does). The peer is the oracle path (ground-truth labels instead of the
 network) measured in the same run; the ratio is network / oracle. Untrained weights (latency does
-not depend on them). Goal for the default model (lraspp_mobilenet_v3_large): <= 50 ms (>= 20 Hz).
+not depend on them), traced and frozen as the node runs them (~optimize). Goal for the default
+model (lraspp_mobilenet_v3_large): <= 50 ms (>= 20 Hz).
 
   bench_latency.py [--archs a,b] [--frames N] [--input-size W H] [--threads N]
 """
@@ -101,6 +102,7 @@ def main(argv=None):
     p.add_argument("--slow-frames", type=int, default=3, help="frames for the ResNet-101 networks")
     p.add_argument("--input-size", type=int, nargs=2, default=[320, 240])
     p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--no-optimize", action="store_true", help="eager networks (the node's ~optimize: false)")
     args = p.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -117,7 +119,7 @@ def main(argv=None):
     print("%-30s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  [peer]" % ("oracle", 1e3 * o_med, 1e3 * o_mean, 1 / o_med))
     for arch in args.archs.split(","):
         model = build_model(arch, classes.num_classes).eval()
-        seg = Segmenter(model, IMAGENET_MEAN, IMAGENET_STD, tuple(args.input_size))
+        seg = Segmenter(model, IMAGENET_MEAN, IMAGENET_STD, tuple(args.input_size), optimize=not args.no_optimize)
         pipeline = FramePipeline(classes, seg, projector)
         frames = args.slow_frames if "resnet" in arch else args.frames
         med, mean = measure(pipeline, (color, depth, info), frames, warmup=1)

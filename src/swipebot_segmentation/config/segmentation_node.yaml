@@ -10,7 +10,8 @@ semantic_classes: ""       # semantic_classes.yaml; "" = swipebot_msgs' shipped 
 input_width: 0             # network input size in pixels; 0 (with input_height 0) = the size the model
 input_height: 0            # was trained at (its metadata; 320x240 for the shipped model)
 device: cpu                # torch device: cpu or cuda[:N]
-num_threads: 0             # torch CPU threads; 0 = torch's default
+optimize: true             # trace + freeze the network at the input size (torch.jit, BN folded): ~1/3 faster
+num_threads: 1             # torch CPU threads (0 = torch's default). 1: on a shared 2-core CPU two OpenMP threads wait on each other (10x slower measured)
 cloud_stride: 2            # /segmentation/points uses every Nth pixel in u and v (2 at 640x480 = 320x240 rays)
 min_depth_m: 0.05          # depth outside [min_depth_m, max_depth_m] (and 0 / NaN) is dropped from the cloud
 max_depth_m: 10.0

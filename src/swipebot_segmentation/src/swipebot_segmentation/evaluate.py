@@ -41,6 +41,7 @@ def get_args_parser(add_help=True):
     p.add_argument("--input-size", type=int, nargs=2, default=None, metavar=("W", "H"), help="default: the model's")
     p.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--no-optimize", action="store_true", help="eager network instead of the node's traced one")
     p.add_argument("--max-images", type=int, default=0, help="at most N images per dataset (0 = all)")
     p.add_argument("--output-dir", default=None, help="where metrics.json and confusion_matrix.png go")
     p.add_argument("--no-progress", action="store_true")
@@ -120,7 +121,7 @@ def main(argv=None):
 
     classes = load_semantic_classes(args.semantic_classes)
     class_names = class_names_by_id(classes)
-    segmenter = Segmenter.from_file(args.model, class_names, args.device, args.input_size)
+    segmenter = Segmenter.from_file(args.model, class_names, args.device, args.input_size, not args.no_optimize)
     arch = segmenter.meta["arch"]
 
     def samples():

@@ -74,7 +74,7 @@ class SegmentationNode:
             size = (p.input_width, p.input_height) if p.input_width else None
             try:
                 segmenter = Segmenter.from_file(
-                    p.resolved_model_path(), class_names_by_id(self.classes), p.device, size
+                    p.resolved_model_path(), class_names_by_id(self.classes), p.device, size, p.optimize
                 )
             except ModelFileError as exc:
                 raise StartupError("cannot use the model: %s" % exc) from exc

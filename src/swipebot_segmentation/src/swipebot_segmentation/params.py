@@ -27,7 +27,8 @@ class NodeParams:
     input_width: int = 0
     input_height: int = 0
     device: str = "cpu"
-    num_threads: int = 0
+    optimize: bool = True
+    num_threads: int = 1
     cloud_stride: int = 2
     min_depth_m: float = 0.05
     max_depth_m: float = 10.0

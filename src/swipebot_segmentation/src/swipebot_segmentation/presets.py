@@ -8,7 +8,8 @@ from .models import IMAGENET_MEAN, IMAGENET_STD
 
 class SegmentationPresetTrain:
     """Resize to the input size, then the paper's augmentation: random rotation, translation and
-    scaling (joint, nearest for masks, 255 outside), horizontal flip, random intensity shift."""
+    scaling (joint, nearest for masks, 255 outside), horizontal flip, random intensity shift;
+    optionally a random crop (``crop_size`` = (w, h), at the input scale) for cheaper steps."""
 
     def __init__(
         self,
@@ -20,16 +21,20 @@ class SegmentationPresetTrain:
         translate=0.1,
         scale=(0.75, 1.25),
         intensity=0.2,
+        crop_size=None,
     ):
-        self.transforms = T.Compose(
-            [
-                T.Resize(input_size),
-                T.RandomAffine(degrees, translate, scale, p=0.8),
-                T.RandomHorizontalFlip(hflip_prob),
-                T.RandomIntensity(brightness=intensity, contrast=1.5 * intensity, saturation=1.5 * intensity),
-                T.Normalize(mean, std),
-            ]
-        )
+        steps = [
+            T.Resize(input_size),
+            T.RandomAffine(degrees, translate, scale, p=0.8),
+            T.RandomHorizontalFlip(hflip_prob),
+        ]
+        if crop_size:
+            steps.append(T.RandomCrop(crop_size))
+        steps += [
+            T.RandomIntensity(brightness=intensity, contrast=1.5 * intensity, saturation=1.5 * intensity),
+            T.Normalize(mean, std),
+        ]
+        self.transforms = T.Compose(steps)
 
     def __call__(self, image, mask):
         return self.transforms(image, mask)

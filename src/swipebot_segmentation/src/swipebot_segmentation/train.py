@@ -39,6 +39,14 @@ def get_args_parser(add_help=True):
     p.add_argument("--arch", default=DEFAULT_ARCH, choices=sorted(ARCHITECTURES))
     p.add_argument("--semantic-classes", default=None, help="semantic_classes.yaml (default: swipebot_msgs')")
     p.add_argument("--input-size", type=int, nargs=2, default=[320, 240], metavar=("W", "H"))
+    p.add_argument(
+        "--crop-size",
+        type=int,
+        nargs=2,
+        default=None,
+        metavar=("W", "H"),
+        help="train on random crops (at input scale)",
+    )
     p.add_argument("--epochs", type=int, default=100, help="the paper trained 100 epochs")
     p.add_argument("--batch-size", type=int, default=8, help="per process")
     p.add_argument("--lr", type=float, default=0.001, help="the paper's 0.001 (from scratch needs more)")
@@ -56,7 +64,8 @@ def get_args_parser(add_help=True):
     p.add_argument("--threads", type=int, default=0, help="torch CPU threads (0 = default)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--val-max", type=int, default=0, help="validate on at most N images per dataset (0 = all)")
-    p.add_argument("--no-progress", action="store_true", help="no tqdm bars (log files)")
+    p.add_argument("--no-progress", action="store_true", help="no tqdm bars (log files): a line every --print-freq")
+    p.add_argument("--print-freq", type=int, default=50)
     return p
 
 
@@ -86,7 +95,8 @@ def seed_everything(seed: int) -> None:
 
 def make_loaders(args, num_classes):
     size = tuple(args.input_size)
-    train_sets = [SegmentationFolder(r, "train", SegmentationPresetTrain(size)) for r in args.data]
+    crop = tuple(args.crop_size) if args.crop_size else None
+    train_sets = [SegmentationFolder(r, "train", SegmentationPresetTrain(size, crop_size=crop)) for r in args.data]
     val_sets = []
     for r in args.data:
         ds = SegmentationFolder(r, "val", SegmentationPresetEval(size))
@@ -128,9 +138,11 @@ def criterion(outputs, target, weight):
     return losses["out"] + 0.5 * losses["aux"]
 
 
-def train_one_epoch(model, weight, optimizer, data_loader, lr_scheduler, device, epoch, progress=True):
+def train_one_epoch(model, weight, optimizer, data_loader, lr_scheduler, device, epoch, progress=True, print_freq=50):
+    """One pass over the loader; without a progress bar, a log line every ``print_freq`` steps."""
     model.train()
     total, n = 0.0, 0
+    start = time.time()
     bar = tqdm(data_loader, desc="epoch %d train" % epoch, disable=not (progress and is_main()), leave=False)
     for image, target in bar:
         image, target = image.to(device, non_blocking=True), target.to(device, non_blocking=True)
@@ -142,6 +154,19 @@ def train_one_epoch(model, weight, optimizer, data_loader, lr_scheduler, device,
         total += loss.item()
         n += 1
         bar.set_postfix(loss="%.4f" % (total / n), lr="%.2g" % optimizer.param_groups[0]["lr"])
+        if not progress and print_freq and n % print_freq == 0 and is_main():
+            print(
+                "  epoch %d step %d/%d loss %.4f lr %.3g %.2f s/step"
+                % (
+                    epoch + 1,
+                    n,
+                    len(data_loader),
+                    total / n,
+                    optimizer.param_groups[0]["lr"],
+                    (time.time() - start) / n,
+                ),
+                flush=True,
+            )
     return total / max(n, 1)
 
 

@@ -42,6 +42,27 @@ class Resize:
         return image, mask
 
 
+class RandomCrop:
+    """A random ``size`` = (width, height) window at the image's scale (padding: image 0, mask 255).
+
+    Cheaper training steps for a fully convolutional network that still runs on the full image.
+    """
+
+    def __init__(self, size):
+        self.w, self.h = int(size[0]), int(size[1])
+
+    def __call__(self, image, mask):
+        h, w = image.shape[-2:]
+        if h < self.h or w < self.w:
+            ph, pw = max(0, self.h - h), max(0, self.w - w)
+            image = F.pad(image, [0, 0, pw, ph], fill=0)
+            mask = F.pad(mask[None], [0, 0, pw, ph], fill=IGNORE)[0]
+            h, w = image.shape[-2:]
+        y = random.randint(0, h - self.h)
+        x = random.randint(0, w - self.w)
+        return image[..., y : y + self.h, x : x + self.w], mask[y : y + self.h, x : x + self.w]
+
+
 class RandomHorizontalFlip:
     def __init__(self, p=0.5):
         self.p = p

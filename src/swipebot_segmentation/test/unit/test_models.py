@@ -36,6 +36,14 @@ def test_model_file_round_trip(tiny_model_file):
     assert conf.shape == (96, 128) and (conf > 0).all() and (conf <= 1).all()
 
 
+def test_optimized_segmenter_matches_eager(tiny_model_file):
+    path, _ = tiny_model_file
+    rgb = np.random.default_rng(0).integers(0, 255, (48, 64, 3), dtype=np.uint8)
+    eager = Segmenter.from_file(path, NAMES)
+    fast = Segmenter.from_file(path, NAMES, optimize=True)
+    torch.testing.assert_close(fast.logits(rgb), eager.logits(rgb), rtol=1e-3, atol=1e-3)
+
+
 def test_wrong_class_count_and_corrupt_file(tiny_model_file, tmp_path):
     path, _ = tiny_model_file
     with pytest.raises(ModelFileError, match="5 classes but semantic_classes.yaml has 3"):
@@ -86,6 +94,10 @@ def test_paired_transforms_keep_class_ids():
         img, m = preset(image, mask)
         assert img.shape == (3, 24, 32) and img.dtype == torch.float32
         assert m.shape == (24, 32) and set(torch.unique(m).tolist()) <= {0, 3, 255}
+    crop_img, crop_mask = T.RandomCrop((16, 12))(image, mask)
+    assert crop_img.shape == (3, 12, 16) and crop_mask.shape == (12, 16)
+    big_img, big_mask = T.RandomCrop((80, 50))(image, mask)  # larger than the image: padded, mask ignored
+    assert big_img.shape == (3, 50, 80) and (big_mask == 255).sum() == 80 * 50 - 64 * 48
     rot_img, rot_mask = T.RandomAffine(degrees=30, translate=0.2, scale=(0.8, 0.9), p=1.0)(image, mask)
     assert (rot_mask == 255).any()  # pixels brought in from outside are ignored, not background
     assert set(torch.unique(rot_mask).tolist()) <= {0, 3, 255}

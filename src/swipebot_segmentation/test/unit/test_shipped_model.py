@@ -1,0 +1,46 @@
+"""The shipped model loads (weights_only) and labels rendered held-out test images above a floor.
+
+The images are 640x480 robot-camera renders from the test split (scene seeds no training set
+used), run through the node's own inference path (the shipped model scores mIoU 46 %, background 75 % on
+them). The floors catch a broken or wrong model (untrained: mIoU < 20 %), not a small regression.
+"""
+
+import os
+
+import numpy as np
+import torch
+
+from swipebot_segmentation.dataset import read_sample, read_split
+from swipebot_segmentation.inference import Segmenter
+from swipebot_segmentation.metrics import ConfusionMatrix
+from swipebot_segmentation.params import DEFAULT_MODEL
+
+NAMES = ["background", "box", "trash_can", "food_trolley", "glass_vase"]
+SAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "scenes_test_sample")
+MIOU_FLOOR = 0.30
+BACKGROUND_FLOOR = 0.60
+
+
+def test_shipped_model_metadata_and_size():
+    assert os.path.getsize(DEFAULT_MODEL) <= 20 * 1024 * 1024
+    data = torch.load(DEFAULT_MODEL, map_location="cpu", weights_only=True)
+    assert data["arch"] == "lraspp_mobilenet_v3_large" and data["class_names"] == NAMES
+    assert data["input_size"] == [320, 240] and len(data["mean"]) == 3 and len(data["std"]) == 3
+
+
+def test_shipped_model_labels_rendered_test_images():
+    torch.set_num_threads(1)
+    seg = Segmenter.from_file(DEFAULT_MODEL, NAMES)
+    cm = ConfusionMatrix(len(NAMES))
+    for sid in read_split(SAMPLE, "test"):
+        rgb, labels = read_sample(SAMPLE, sid)
+        assert rgb.shape == (480, 640, 3)
+        pred, conf = seg.predict(rgb)
+        assert pred.shape == labels.shape and ((conf > 0) & (conf <= 1.0 + 1e-6)).all()
+        cm.update(
+            torch.from_numpy(labels.astype(np.int64)).flatten(), torch.from_numpy(pred.astype(np.int64)).flatten()
+        )
+    iou = cm.iou()
+    present = [c for c in range(len(NAMES)) if np.isfinite(iou[c])]
+    assert iou[0] >= BACKGROUND_FLOOR, iou
+    assert np.mean(iou[present]) >= MIOU_FLOOR, iou
