@@ -89,3 +89,23 @@ def test_bad_params():
         CompositeParams(min_objects=0).validate()
     with pytest.raises(ValueError, match="no cut-outs"):
         composite(np.zeros((10, 10, 3), np.uint8), [], np.random.default_rng(0))
+
+
+def test_user_folders_round_trip(tmp_path):
+    """Cut-outs saved as <class>/*.png RGBA and background photos load back for the compositor."""
+    import cv2
+
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_segmentation.synth import load_backgrounds, load_cutouts, save_cutout
+
+    classes = load_semantic_classes()
+    save_cutout(str(tmp_path / "cutouts"), "trash_can", 0, disk_cutout(5, (10, 20, 30), 2))
+    (tmp_path / "bg").mkdir()
+    cv2.imwrite(str(tmp_path / "bg" / "photo.jpg"), np.full((30, 40, 3), 50, np.uint8))
+    cutouts = load_cutouts(str(tmp_path / "cutouts"), classes)
+    assert len(cutouts) == 1 and cutouts[0].class_id == 2
+    np.testing.assert_array_equal(cutouts[0].rgba, disk_cutout(5, (10, 20, 30), 2).rgba)
+    backgrounds = load_backgrounds(str(tmp_path / "bg"), (64, 48))
+    assert backgrounds[0].shape == (48, 64, 3)
+    with pytest.raises(ValueError, match="no cut-outs"):
+        load_cutouts(str(tmp_path / "bg"), classes)
