@@ -388,12 +388,16 @@ std::string PlannerRos::staleInputs(const ros::Time& now) const
 
 void PlannerRos::rebuildGrid()
 {
-  std::vector<MovableObject> movable, blocked;
+  std::vector<MovableObject> movable, blocked, heavy;
   for (const auto& o : objects_)
   {
     if (o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0)
     {
       movable.push_back(fromMsg(o));
+    }
+    else if (o.state == swipebot_msgs::SemanticObject::STATE_TOO_HEAVY)
+    {
+      heavy.push_back(fromMsg(o));
     }
     else if (o.state != swipebot_msgs::SemanticObject::STATE_MOVABLE)
     {
@@ -402,9 +406,9 @@ void PlannerRos::rebuildGrid()
   }
   for (const auto& [id, o] : heavy_)
   {
-    blocked.push_back(o);
+    heavy.push_back(o);
   }
-  SearchGrid next = buildSearchGrid(*costs_, movable, blocked, config_.grid);
+  SearchGrid next = buildSearchGrid(*costs_, movable, blocked, config_.grid, heavy);
   // An unchanged world keeps the grid's version, so the planner answers replans from its previous search.
   const bool same = have_grid_ && next.width == grid_.width && next.height == grid_.height &&
                     next.resolution == grid_.resolution && next.origin_x == grid_.origin_x &&

@@ -183,7 +183,8 @@ void forEachCellNear(const GridGeometry& g, const std::vector<Eigen::Vector2d>& 
 }  // namespace
 
 SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObject>& movable,
-                           const std::vector<MovableObject>& blocked_objects, const SearchGridParams& params)
+                           const std::vector<MovableObject>& blocked_objects, const SearchGridParams& params,
+                           const std::vector<MovableObject>& heavy_objects)
 {
   SearchGrid grid;
   grid.reset(costs);
@@ -268,6 +269,20 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
     std::for_each(movable.begin(), movable.end(), block);
   }
   std::for_each(blocked_objects.begin(), blocked_objects.end(), block);
+  for (const MovableObject& object : heavy_objects)
+  {
+    forEachCellNear(costs, object.footprint, params.robot_radius,
+                    [&](const Cell& c, double d)
+                    {
+                      const int idx = grid.index(c);
+                      if (grid.zone[idx] != 0 && zone_distance[idx] < d)
+                      {
+                        return;  // nearer to a movable object: its zone
+                      }
+                      grid.zone[idx] = 0;
+                      grid.factor[idx] = kBlocked;
+                    });
+  }
   return grid;
 }
 

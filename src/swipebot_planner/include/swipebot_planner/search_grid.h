@@ -129,9 +129,13 @@ float stepFactor(uint8_t cost, const SearchGridParams& params);
  * zone cell closer than robot_radius to one of them: the robot centre there would touch that obstacle, not
  * just the object); blocked_objects (e.g. those found too heavy, before the costmap has caught up) are
  * rasterised as blocked with the same dilation. With allow_push false every movable object is blocked too.
+ * heavy_objects (too heavy to push, never fragile) are blocked the same way except in cells nearer to a
+ * movable footprint than to theirs: perceived footprints of neighbouring boxes overlap, and the blocked
+ * dilation of one must not close the push line through the other.
  */
 SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObject>& movable,
-                           const std::vector<MovableObject>& blocked_objects, const SearchGridParams& params);
+                           const std::vector<MovableObject>& blocked_objects, const SearchGridParams& params,
+                           const std::vector<MovableObject>& heavy_objects = {});
 
 /** Distance (m) from p to the polygon (0 inside); a polygon of 1 or 2 points is a point or segment. */
 double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);

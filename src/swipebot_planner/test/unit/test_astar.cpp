@@ -231,10 +231,11 @@ TEST(AStar, CorridorWithThreeBlockersGoesThroughTheCheapest)
   ASSERT_EQ(r.status, PlanStatus::kSuccess);
   ASSERT_EQ(r.objects.size(), 1u);
   EXPECT_EQ(r.objects[0], 3u);
-  // Charged once: the cost is the path length plus 3 s * 0.3 m/s, not per cell of the zone.
+  // Charged once: the cost is the path length plus 3 s * nominal_speed, not per cell of the zone.
+  const double charge = 3.0 * sp.nominal_speed;
   const double length = pathCost(grid, cellsToPath(grid, r.cells));
-  EXPECT_LT(r.cost, 5.0 * 1.6 + 0.9);
-  EXPECT_GT(r.cost, 5.0 + 0.9 - 1e-6);
+  EXPECT_LT(r.cost, 5.0 * 1.6 + charge);
+  EXPECT_GT(r.cost, 5.0 + charge - 1e-6);
   EXPECT_TRUE(std::isfinite(length));
 
   // Free the corridor beside the boxes: the planner takes the free way round instead.
@@ -357,7 +358,7 @@ TEST(SearchGrid, ZonesOverrideInflationButKeepWalls)
   EXPECT_EQ(grid.zone_object[grid.zoneAt(inside)], 5u);
   EXPECT_FALSE(grid.factorAt(wall) < kBlocked);
   EXPECT_EQ(grid.objectAt(Eigen::Vector2d(3.0, 1.2)), 5u);  // within the robot radius of the box
-  EXPECT_NEAR(grid.zone_charge[1] * grid.resolution, 4.0 * 0.3, 1e-5);
+  EXPECT_NEAR(grid.zone_charge[1] * grid.resolution, 4.0 * SearchGridParams().nominal_speed, 1e-5);
   EXPECT_EQ(costFromOccupancy(100), kCostLethal);
   EXPECT_EQ(costFromOccupancy(99), kCostInscribed);
   EXPECT_EQ(costFromOccupancy(-1), kCostUnknown);
@@ -427,6 +428,28 @@ TEST(SearchGrid, ZoneCellsTouchingAnotherObstacleStayBlocked)
   EXPECT_EQ(grid.zone_object[grid.zoneAt(between)], 5u);
   EXPECT_FALSE(grid.factorAt(between) < kBlocked);
   EXPECT_EQ(grid.factorAt(below), 1.0f);
+}
+
+TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
+{
+  // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a
+  // fragile/unmovable object it closes the lower box's interior; as a heavy object it yields the cells
+  // nearer to the movable footprint.
+  CostGrid costs = corridor();
+  const MovableObject light = box(5, 2.8, 0.25, 3.2, 1.5, 2.0);
+  const MovableObject heavy = box(6, 2.8, 1.3, 3.2, 2.25, 2.0);
+  markLethal(&costs, light, 0.25);
+  markLethal(&costs, heavy, 0.25);
+  const Eigen::Vector2d p(3.0, 1.2);  // inside the light box, 0.1 m from the heavy one
+  const SearchGrid blocked = buildSearchGrid(costs, { light }, { heavy }, SearchGridParams());
+  const SearchGrid yielded = buildSearchGrid(costs, { light }, {}, SearchGridParams(), { heavy });
+  Cell c, in_heavy;
+  ASSERT_TRUE(blocked.worldToCell(p, &c));
+  ASSERT_TRUE(blocked.worldToCell(Eigen::Vector2d(3.0, 1.8), &in_heavy));
+  EXPECT_FALSE(blocked.factorAt(c) < kBlocked);
+  EXPECT_EQ(yielded.factorAt(c), 1.0f);
+  EXPECT_EQ(yielded.objectAt(p), 5u);
+  EXPECT_FALSE(yielded.factorAt(in_heavy) < kBlocked);
 }
 
 TEST(PathTools, PushLineGoesThroughTheCentroidSquareOntoAFace)
