@@ -24,6 +24,8 @@ push_run_up: 0.5                # m of straight run-up on the push line before t
 push_lateral_tolerance: 0.1     # m: the robot this close to the push line (and behind its start) pushes on along it;
                                 #   farther off (the object slid or turned away) it lines up again
 push_snap_angle: 0.5            # rad: a push direction this close to a footprint face's normal pushes square onto it
+push_sweep_distance: 0.5        # m: among those faces the best aligned whose push moves the footprint this far without
+                                #   covering another obstacle's lethal cell wins (the best aligned when every one jams)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

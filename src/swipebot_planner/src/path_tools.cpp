@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace swipebot_planner
 {
@@ -248,8 +249,52 @@ size_t nearestIndex(const Path& path, const Eigen::Vector2d& p, size_t hint, dou
   return best;
 }
 
+bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
+                double distance, double margin)
+{
+  if (grid.raw_cost.empty() || footprint.empty() || !(distance > 0.0))
+  {
+    return true;
+  }
+  Eigen::Vector2d lo = footprint[0], hi = footprint[0];
+  for (const auto& v : footprint)
+  {
+    lo = lo.cwiseMin(v.cwiseMin(v + distance * direction));
+    hi = hi.cwiseMax(v.cwiseMax(v + distance * direction));
+  }
+  Cell c0, c1;
+  grid.worldToCell(lo.cwiseMax(Eigen::Vector2d(grid.origin_x, grid.origin_y)), &c0);
+  if (!grid.worldToCell(hi, &c1))
+  {
+    c1 = Cell{ grid.width - 1, grid.height - 1 };
+  }
+  const int steps = std::max(1, static_cast<int>(std::ceil(distance / (0.5 * grid.resolution))));
+  for (int y = c0.y; y <= c1.y; ++y)
+  {
+    for (int x = c0.x; x <= c1.x; ++x)
+    {
+      const Cell c{ x, y };
+      const Eigen::Vector2d q = grid.cellCenter(c);
+      if (grid.raw_cost[static_cast<size_t>(y) * grid.width + x] < kCostLethal ||
+          distanceToPolygon(q, footprint) <= margin)
+      {
+        continue;  // free, or the object's own cells
+      }
+      for (int k = 1; k <= steps; ++k)
+      {
+        if (distanceToPolygon(q - direction * (distance * k / steps), footprint) == 0.0)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
-                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction)
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
+                   double sweep_distance, double margin)
 {
   bool inside = false, done = false;
   Eigen::Vector2d entry(0.0, 0.0), last(0.0, 0.0);
@@ -308,14 +353,23 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
   {
     const Eigen::Vector2d along = crossing.normalized();
     const Eigen::Vector2d normal(-axis.y(), axis.x());
-    double best = std::cos(snap_angle);
+    std::vector<std::pair<double, Eigen::Vector2d>> faces;
     for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
     {
-      if (face.dot(along) > best)
+      if (face.dot(along) > std::cos(snap_angle))
       {
-        best = face.dot(along);
-        d = face;
+        faces.emplace_back(face.dot(along), face);
       }
+    }
+    std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    // The best-aligned face whose push does not drive the object into another obstacle; the best-aligned
+    // one when every push jams.
+    const auto clear =
+        std::find_if(faces.begin(), faces.end(),
+                     [&](const auto& f) { return sweepClear(grid, footprint, f.second, sweep_distance, margin); });
+    if (!faces.empty())
+    {
+      d = clear != faces.end() ? clear->second : faces.front().second;
     }
   }
   *direction = d;

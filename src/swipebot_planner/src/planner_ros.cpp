@@ -38,9 +38,10 @@ std::string NodeParams::validate() const
   {
     return "collision_check_distance and shortcut_max_segment must be >= 0";
   }
-  if (!(push_run_up >= 0.0) || !(push_lateral_tolerance > 0.0) || !(push_snap_angle >= 0.0))
+  if (!(push_run_up >= 0.0) || !(push_lateral_tolerance > 0.0) || !(push_snap_angle >= 0.0) ||
+      !(push_sweep_distance >= 0.0))
   {
-    return "push_run_up and push_snap_angle must be >= 0, push_lateral_tolerance > 0";
+    return "push_run_up, push_snap_angle and push_sweep_distance must be >= 0, push_lateral_tolerance > 0";
   }
   return "";
 }
@@ -80,6 +81,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_run_up", n.push_run_up);
   get("push_lateral_tolerance", n.push_lateral_tolerance);
   get("push_snap_angle", n.push_snap_angle);
+  get("push_sweep_distance", n.push_sweep_distance);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -509,7 +511,8 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   if (push_dirs_.count(id) == 0)
   {
     Eigen::Vector2d direction;
-    if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction))
+    if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction,
+                       config_.node.push_sweep_distance, config_.grid.footprint_margin))
     {
       return;
     }

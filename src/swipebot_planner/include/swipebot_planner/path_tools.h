@@ -61,10 +61,19 @@ struct PushLine
 /**
  * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
  * snapped to the nearest face normal of the footprint's minimum-area bounding rectangle when within snap_angle
- * (rad): pushing square onto a face keeps a box from turning. False when the path does not cross.
+ * (rad): pushing square onto a face keeps a box from turning. Among the faces within snap_angle the best aligned
+ * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins. False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
-                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction);
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
+                   double sweep_distance = 0.0, double margin = 0.1);
+
+/**
+ * True when the footprint pushed sweep distance (m) along direction covers no lethal cell of the raw costmap
+ * farther than margin from the footprint (another obstacle it would be driven into). True without raw costs.
+ */
+bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
+                double distance, double margin);
 
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);

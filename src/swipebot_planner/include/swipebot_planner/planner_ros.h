@@ -50,6 +50,7 @@ struct NodeParams
   double push_run_up = 0.5;               // m of straight run-up on the push line before the object's zone
   double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
   double push_snap_angle = 0.5;           // rad: push directions this close to a face normal push square onto it
+  double push_sweep_distance = 0.5;       // m: a face whose push drives the object into an obstacle this soon loses
   std::string validate() const;
 };
 

@@ -430,6 +430,25 @@ TEST(SearchGrid, ZoneCellsTouchingAnotherObstacleStayBlocked)
   EXPECT_EQ(grid.factorAt(below), 1.0f);
 }
 
+TEST(PathTools, PushDirectionAvoidsDrivingTheObjectIntoAnObstacle)
+{
+  // A square box with a barrel 0.1 m above it; the plan crosses it diagonally, a little closer to +y.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.8, 3.2, 1.2, 2.0);
+  const MovableObject barrel = box(0, 2.8, 1.3, 3.2, 1.7, 0.0);
+  markLethal(&costs, b, 0.25);
+  markLethal(&costs, barrel, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  const Path path = { { 2.45, 0.55 }, { 3.55, 1.85 } };
+  Eigen::Vector2d d;
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.9, &d));  // no sweep check: the best-aligned face
+  EXPECT_NEAR(d.y(), 1.0, 1e-9);
+  EXPECT_FALSE(sweepClear(grid, b.footprint, d, 0.5, 0.05));
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.9, &d, 0.5, 0.05));
+  EXPECT_NEAR(d.x(), 1.0, 1e-9);  // +y would drive the box into the barrel
+  EXPECT_TRUE(sweepClear(grid, b.footprint, d, 0.5, 0.05));
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a
