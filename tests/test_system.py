@@ -96,7 +96,7 @@ class SystemTest(unittest.TestCase):
         self.assertGreater(len(self.record.trajectory), 5, "no trajectory recorded")
         moved = self.record.motion_after_end_m
         self.assertIsNotNone(moved, "the robot's pose after the verdict was not recorded")
-        self.assertLess(moved, 0.02, "the robot moved %.3f m in the second after the verdict" % moved)
+        self.assertLess(moved, 0.02, "the robot moved %.3f m between 1 s and 2 s after the verdict" % moved)
 
 
 if __name__ == "__main__":

@@ -63,7 +63,7 @@ class RunRecord:
     shortest_path_m: float | None = None
     modes: list[str] = dataclasses.field(default_factory=list)  # planner mode names, in order, deduplicated
     feedback: list[str] = dataclasses.field(default_factory=list)  # "object 3 too_heavy: <reason>" reports
-    motion_after_end_m: float | None = None  # how far the robot moved in the 1 s (sim) after the verdict
+    motion_after_end_m: float | None = None  # motion in [1 s, 2 s] (sim) after the verdict
     solvable: bool | None = None  # a way exists pushing only objects the drive can move (ground truth)
 
     def to_dict(self) -> dict:

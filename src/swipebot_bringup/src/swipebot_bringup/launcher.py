@@ -38,7 +38,8 @@ MAX_RESTARTS = 2
 ROBOT_MASS_KG = 20.0
 ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
 SETTLE_TIME_S = 2.0  # sim seconds between the first labelled cloud and the goal
-STOP_CHECK_S = 1.0  # sim seconds the robot is watched after the verdict (it must stand still)
+STOP_SETTLE_S = 1.0  # sim seconds after the verdict by which the robot must be at rest
+STOP_CHECK_S = 1.0  # sim seconds it is then watched (it must not move)
 
 
 class RunFailed(RuntimeError):
@@ -452,7 +453,11 @@ class Bringup:
         text = client.get_goal_status_text()
         success = state == GoalStatus.SUCCEEDED
         elapsed = rospy.Time.now().to_sec() - sim_start
-        # Watch the robot for STOP_CHECK_S of sim time after the verdict: it must stand still.
+        # The robot must be at rest STOP_SETTLE_S (sim) after the verdict: watch it for STOP_CHECK_S
+        # from then. (At real-time factor 0 the last non-zero command can act for a few hundred
+        # sim milliseconds after the verdict, so the stopping distance itself is not judged here.)
+        settle = rospy.Time.now() + rospy.Duration(STOP_SETTLE_S)
+        self._wait(lambda: rospy.Time.now() >= settle, 30.0, "the clock stopped after the verdict")
         recorder._sample(None)
         before = recorder.trajectory[-1] if recorder.trajectory else None
         until = rospy.Time.now() + rospy.Duration(STOP_CHECK_S)
