@@ -85,6 +85,13 @@ def _pose(data: dict) -> ObjectPose:
     return ObjectPose(**data)
 
 
+def wall_polygon(wall) -> list[tuple[float, float]]:
+    """Corners (map frame) of a scenario wall: centre (x, y), length along yaw, thickness across."""
+    c, s = math.cos(wall.yaw), math.sin(wall.yaw)
+    hl, ht = 0.5 * wall.length, 0.5 * wall.thickness
+    return [(wall.x + c * u - s * v, wall.y + s * u + c * v) for u, v in ((hl, ht), (-hl, ht), (-hl, -ht), (hl, -ht))]
+
+
 def path_length(trajectory: Sequence[Sequence[float]]) -> float:
     """Length in metres of the (t, x, y, ...) polyline."""
     if len(trajectory) < 2:

@@ -232,12 +232,7 @@ def shortest_path(
         return inside
 
     for wall in scenario.all_walls():
-        c, s = math.cos(wall.yaw), math.sin(wall.yaw)
-        hl, ht = 0.5 * wall.length, 0.5 * wall.thickness
-        poly = [
-            (wall.x + c * u - s * v, wall.y + s * u + c * v) for u, v in ((hl, ht), (-hl, ht), (-hl, -ht), (hl, -ht))
-        ]
-        blocked |= fill_polygon(poly)
+        blocked |= fill_polygon(ev.wall_polygon(wall))
     for obj in scenario.objects:
         try:
             cls = classes.by_name(obj.kind)
@@ -275,6 +270,7 @@ class Bringup:
         self.restart_counts: dict[str, int] = {}
         self.interrupted = False
         self.recorder: Recorder | None = None
+        self._reference: tuple | None = None
         self.out_dir = opts.out_dir or os.path.join(
             os.environ.get("SWIPEBOT_ROOT", os.getcwd()), "runs", "%s-%d" % (opts.scenario.replace(":", "_"), opts.seed)
         )
@@ -470,6 +466,15 @@ class Bringup:
             record.motion_after_end_m = math.hypot(after[1] - before[1], after[2] - before[2])
         return record
 
+    def _reference_paths(self, classes) -> tuple:
+        """(L* in metres or None, solvable by pushing): ground-truth geometry, computed once per run."""
+        if self._reference is None:
+            self._reference = (
+                shortest_path(self.scenario, classes),
+                shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N) is not None,
+            )
+        return self._reference
+
     def _record(self, recorder, success, reason, time_to_goal, wall_start, classes) -> ev.RunRecord:
         with recorder.lock:
             return ev.RunRecord(
@@ -486,8 +491,8 @@ class Bringup:
                 objects_start=recorder.poses(recorder.first_objects),
                 objects_end=recorder.poses(recorder.last_objects),
                 contacts=list(recorder.contacts),
-                shortest_path_m=shortest_path(self.scenario, classes),
-                solvable=shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N) is not None,
+                shortest_path_m=self._reference_paths(classes)[0],
+                solvable=self._reference_paths(classes)[1],
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
             )

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -11,12 +9,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
 from swipebot_bringup import evaluation as ev  # noqa: E402
-
-
-def _wall_polygon(wall):
-    c, s = math.cos(wall.yaw), math.sin(wall.yaw)
-    hl, ht = 0.5 * wall.length, 0.5 * wall.thickness
-    return [(wall.x + c * u - s * v, wall.y + s * u + c * v) for u, v in ((hl, ht), (-hl, ht), (-hl, -ht), (hl, -ht))]
 
 
 def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = None) -> None:
@@ -34,7 +26,7 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
         cmap.set_bad("#dde8f0")
         ax.imshow(shown, origin="lower", extent=(x0, x0 + w * res, y0, y0 + h * res), cmap=cmap, vmin=0, vmax=100)
     for wall in scenario.all_walls():
-        ax.add_patch(Polygon(_wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
+        ax.add_patch(Polygon(ev.wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
     pushed = set(ev.pushed_objects(record.objects_start, record.objects_end))
     colours = {"box": "#c08a3e", "trash_can": "#3c9c3c", "food_trolley": "#4682dc", "glass_vase": "#dc3cdc"}
     for spec in scenario.objects:
