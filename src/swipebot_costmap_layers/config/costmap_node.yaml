@@ -30,17 +30,20 @@ cloud:
   voxel_leaf: 0.04           # m, per-class voxel size (downsampling before SOR)
   sor_mean_k: 8              # Statistical Outlier Removal neighbours (0 = off)
   sor_stddev: 1.0            # SOR threshold, standard deviations of the mean neighbour distance
-  cluster_tolerance: 0.12    # m, Euclidean clustering distance (objects closer than this merge)
+  cluster_tolerance: 0.07    # m, Euclidean clustering distance: objects closer than this merge (scenarios leave gaps of 0.08 m; > 1.5 voxel_leaf)
   min_cluster_voxels: 4      # smaller clusters are noise
   min_footprint_depth: 0.3   # m: the camera sees near faces only; shallower footprints are extended away from it to this depth (0 = off)
 
 tracker:
-  match_distance: 0.5           # m: a cluster within this of a tracked object's centroid (same class) keeps its id;
-                                #    the footprint becomes the new view + the old extent not proven free
+  match_distance: 0.5           # m: a cluster within this of a tracked object's camera-hull centroid (same class) keeps
+                                #    its id; a cluster overlapping the object's camera hull keeps it at any distance.
+                                #    The footprint becomes the new view + the old extent not proven free
   clear_fraction: 0.5           # an unseen object is forgotten once this fraction of its interior cells is proven free
   # The camera sees a close object only in part; the LIDAR sees its whole near face. The hits of a
-  # scan segment (one surface) touching an object join its footprint, recomputed every scan.
-  lidar_attach: 0.1             # m: a segment with a hit this close to the camera hull belongs to the object
+  # scan segment (one surface) lying on an object join its footprint, recomputed every scan; a hit
+  # nearer to another object's camera hull is never taken.
+  lidar_attach: 0.04            # m: a segment with lidar_attach_hits hits this close to the camera hull
+  lidar_attach_hits: 3          #    is a surface of the object (a neighbour 0.08 m away is not)
   lidar_growth: 0.25            # m: its hits up to this far from the camera hull join the footprint (0 = off)
   lidar_segment_gap: 0.08       # m: consecutive hits closer than this are one surface
 

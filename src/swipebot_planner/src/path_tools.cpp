@@ -367,9 +367,30 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
     const auto clear =
         std::find_if(faces.begin(), faces.end(),
                      [&](const auto& f) { return sweepClear(grid, footprint, f.second, sweep_distance, margin); });
-    if (!faces.empty())
+    if (clear != faces.end())
     {
-      d = clear != faces.end() ? clear->second : faces.front().second;
+      d = clear->second;
+    }
+    else if (sweep_distance > 0.0 && !sweepClear(grid, footprint, d, sweep_distance, margin))
+    {
+      // Neither a face near the crossing nor the crossing itself pushes clear (a diagonal approach
+      // would drive the object into its neighbour): the best-aligned face within 90 degrees that does.
+      Eigen::Vector2d best = faces.empty() ? d : faces.front().second;
+      double best_dot = -kInf;
+      for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
+      {
+        if (face.dot(along) > 0.0 && face.dot(along) > best_dot &&
+            sweepClear(grid, footprint, face, sweep_distance, margin))
+        {
+          best = face;
+          best_dot = face.dot(along);
+        }
+      }
+      d = best;
+    }
+    else if (!faces.empty())
+    {
+      d = faces.front().second;
     }
   }
   *direction = d;

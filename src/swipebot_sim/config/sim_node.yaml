@@ -38,6 +38,7 @@ camera:
   width: 640               # px, colour, aligned depth and labels
   height: 480              # px
   fov_y_deg: 42.0          # vertical field of view (D435 colour: 42°)
-  near: 0.1                # m, render near plane
+  near: 0.01               # m, render near plane (closer surfaces are clipped: keep it below min_range)
+  min_range: 0.17          # m: surfaces closer than this give depth 0 (no return), as a D435 at 640x480 (min Z ≈ 0.17 m)
   far: 10.0                # m; depth beyond is 0 (no return)
   rate_hz: 10.0            # colour, depth, labels and both camera_info topics

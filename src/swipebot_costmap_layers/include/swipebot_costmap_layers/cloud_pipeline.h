@@ -63,7 +63,7 @@ struct CloudPipelineParams
   double voxel_leaf{ 0.04 };           ///< m, per-class voxel size
   int sor_mean_k{ 8 };                 ///< SOR neighbours; 0 disables SOR
   double sor_stddev{ 1.0 };            ///< SOR threshold in standard deviations
-  double cluster_tolerance{ 0.12 };    ///< m, Euclidean clustering distance
+  double cluster_tolerance{ 0.07 };    ///< m, Euclidean clustering distance (< the narrowest gap between objects)
   int min_cluster_voxels{ 4 };         ///< smaller clusters are dropped as noise
   /// m: a camera sees an object's near faces only; a footprint shallower than this along the
   /// viewing direction is extended away from the camera to this depth (0 = off).

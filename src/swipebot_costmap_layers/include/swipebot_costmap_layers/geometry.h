@@ -27,6 +27,13 @@ Point2 polygonCentroid(const Polygon& poly);
 bool pointInPolygon(const Polygon& poly, double x, double y);
 /// Distance from (x, y) to the polygon's boundary (0 on it).
 double distanceToPolygonBoundary(const Polygon& poly, double x, double y);
+/// Distance from (x, y) to the polygon: 0 inside or on it (a polygon of fewer than three
+/// vertices is a point or a segment).
+double distanceToPolygon(const Polygon& poly, double x, double y);
+/// The point of the polygon's boundary closest to (x, y).
+Point2 closestPointOnBoundary(const Polygon& poly, double x, double y);
+/// True when two convex polygons (as convexHull returns them) share any point (separating axes).
+bool convexPolygonsOverlap(const Polygon& a, const Polygon& b);
 
 /// Calls fn(i, j) for every grid cell whose centre lies inside the polygon or within `margin_m`
 /// of it; the cells holding the vertices are always included (small objects never vanish).

@@ -16,9 +16,12 @@ namespace swipebot_costmap_layers
 struct TrackerParams
 {
   double match_distance{ 0.5 };      ///< m, max centroid distance for a cluster to keep an object's id
+                                     ///< (a cluster overlapping an object's camera hull keeps it at any distance)
   double clear_fraction{ 0.5 };      ///< unseen object forgotten when this fraction of its cells is proven free
-  double lidar_attach{ 0.1 };        ///< m: a LIDAR segment with a hit this close to an object belongs to it
-  double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint
+  double lidar_attach{ 0.04 };       ///< m: a LIDAR segment with lidar_attach_hits hits this close to an
+  int lidar_attach_hits{ 3 };        ///<    object's camera hull is a surface of that object
+  double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint,
+                                     ///<    unless another object's camera hull is nearer
   double lidar_segment_gap{ 0.08 };  ///< m: consecutive hits closer than this are one segment (one surface)
   void validate() const;
 };
@@ -35,9 +38,19 @@ public:
   /// Feedback ("object 3 too heavy"). Returns false with `message` set for an unknown id or state.
   /// The camera sees a close object only in part (its field of view is ~54 degrees); the LIDAR
   /// sees its whole near face. Each object's footprint becomes its camera hull plus the hits of
-  /// scan segments touching it (within lidar_attach), up to lidar_growth from the camera hull.
-  /// Recomputed from the camera hull every scan, so it never creeps along a wall.
+  /// scan segments lying on it (lidar_attach_hits within lidar_attach), up to lidar_growth from the
+  /// camera hull; a hit nearer to another object's camera hull is never taken (adjacent objects
+  /// keep their own footprints). Recomputed from the camera hull every scan, so it never creeps
+  /// along a wall or into a neighbour.
   void growWithScan(const ScanObservation& scan, WorldModel& world) const;
+
+  /// A rigid object cannot overlap the robot: one whose camera hull the robot's disc (robot at
+  /// world.robot, radius world.robot_radius) now enters was pushed, and moves out of the disc along
+  /// the line from the robot's centre to its nearest point. While pushing, the camera (too close)
+  /// and the LIDAR (its near face only) cannot re-observe the object; this keeps it, its id and its
+  /// shape in front of the robot instead of eroding it cell by cell. An object whose hull holds the
+  /// robot's centre is left alone (the robot stands where the object was not).
+  void pushOutOfRobot(WorldModel& world) const;
 
   bool setState(WorldModel& world, std::uint32_t id, std::uint8_t state, std::string& message) const;
   void clear(WorldModel& world);

@@ -60,7 +60,8 @@ public:
                                 CloudStats* stats = nullptr);
   /// Scan -> free evidence now, obstacles for the static layer at the next update.
   void addScan(const ScanInput& scan);
-  /// base_link in the map frame; the robot's disc (robot_radius) is proven free of objects.
+  /// base_link in the map frame: objects its disc (robot_radius) entered are pushed out of it, and
+  /// the disc is proven free of objects.
   void setRobotPose(double x, double y);
   /// Runs all layers into the master grid.
   void update();

@@ -126,8 +126,10 @@ void restoreTouching(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& pc, double 
   std::sort(kept.begin(), kept.end());
 }
 
-/// The camera sees the near faces only: extrude a hull shallower than `depth` along the
-/// camera -> object direction until it is `depth` deep.
+/// The camera sees the near faces only. A footprint shallower than `depth` is extended to `depth`
+/// away from the camera, perpendicular to the face it shows (the hull's principal axis): along
+/// the ray to the object, a face seen at an angle would be swept sideways into its neighbours.
+/// A roundish hull (no dominant face) is extended along the ray.
 void extendAwayFrom(Polygon& hull, const Point2& camera, double depth)
 {
   if (depth <= 0.0 || hull.empty())
@@ -144,6 +146,34 @@ void extendAwayFrom(Polygon& hull, const Point2& camera, double depth)
   }
   ux /= norm;
   uy /= norm;
+  if (hull.size() >= 2)
+  {
+    double sxx = 0.0, sxy = 0.0, syy = 0.0;
+    for (const Point2& v : hull)
+    {
+      sxx += (v.x - c.x) * (v.x - c.x);
+      sxy += (v.x - c.x) * (v.y - c.y);
+      syy += (v.y - c.y) * (v.y - c.y);
+    }
+    // Eigenvalues of the 2x2 scatter; the face's normal is the minor axis.
+    const double tr = sxx + syy;
+    const double disc = std::sqrt(std::max(0.0, 0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy));
+    const double major = 0.5 * tr + disc;
+    const double minor = 0.5 * tr - disc;
+    if (major > 0.0 && minor < 0.25 * major)
+    {
+      const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);  // major axis
+      double nx = -std::sin(angle);
+      double ny = std::cos(angle);
+      if (nx * ux + ny * uy < 0.0)
+      {
+        nx = -nx;
+        ny = -ny;
+      }
+      ux = nx;
+      uy = ny;
+    }
+  }
   double lo = 1e30, hi = -1e30;
   for (const Point2& v : hull)
   {

@@ -135,6 +135,87 @@ double distanceToPolygonBoundary(const Polygon& poly, double x, double y)
   return d;
 }
 
+Point2 closestPointOnBoundary(const Polygon& poly, double x, double y)
+{
+  Point2 best{ x, y };
+  double best_d2 = 1e300;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i)
+  {
+    const Point2& a = poly[i];
+    const Point2& b = poly[(i + 1) % n];
+    const double vx = b.x - a.x;
+    const double vy = b.y - a.y;
+    const double len2 = vx * vx + vy * vy;
+    double t = len2 > 0.0 ? ((x - a.x) * vx + (y - a.y) * vy) / len2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    const Point2 p{ a.x + t * vx, a.y + t * vy };
+    const double d2 = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
+    if (d2 < best_d2)
+    {
+      best_d2 = d2;
+      best = p;
+    }
+  }
+  return best;
+}
+
+double distanceToPolygon(const Polygon& poly, double x, double y)
+{
+  if (poly.size() >= 3 && pointInPolygon(poly, x, y))
+  {
+    return 0.0;
+  }
+  return distanceToPolygonBoundary(poly, x, y);
+}
+
+bool convexPolygonsOverlap(const Polygon& a, const Polygon& b)
+{
+  if (a.empty() || b.empty())
+  {
+    return false;
+  }
+  // Separating axis theorem: the polygons are apart when some edge normal of either separates
+  // their projections. Points and segments are handled as degenerate polygons.
+  auto separated = [](const Polygon& p, const Polygon& q)
+  {
+    const std::size_t n = p.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Point2& u = p[k];
+      const Point2& v = p[(k + 1) % n];
+      const double nx = -(v.y - u.y);
+      const double ny = v.x - u.x;
+      if (nx == 0.0 && ny == 0.0)
+      {
+        continue;
+      }
+      double pmin = 1e300, pmax = -1e300, qmin = 1e300, qmax = -1e300;
+      for (const Point2& w : p)
+      {
+        const double d = nx * w.x + ny * w.y;
+        pmin = std::min(pmin, d);
+        pmax = std::max(pmax, d);
+      }
+      for (const Point2& w : q)
+      {
+        const double d = nx * w.x + ny * w.y;
+        qmin = std::min(qmin, d);
+        qmax = std::max(qmax, d);
+      }
+      if (pmax < qmin || qmax < pmin)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  if (a.size() == 1 && b.size() == 1)
+  {
+    return a[0].x == b[0].x && a[0].y == b[0].y;
+  }
+  return !separated(a, b) && !separated(b, a);
+}
+
 void rasterizePolygon(const CostmapGrid& grid, const Polygon& poly, double margin_m,
                       const std::function<void(int, int)>& fn)
 {

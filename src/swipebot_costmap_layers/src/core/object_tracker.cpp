@@ -22,6 +22,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameters lidar_attach, lidar_growth must be >= 0, lidar_segment_gap > 0");
   }
+  if (lidar_attach_hits < 1)
+  {
+    throw std::invalid_argument("tracker parameter lidar_attach_hits must be >= 1");
+  }
 }
 
 void ObjectTracker::configure(const TrackerParams& params, const swipebot_msgs::SemanticClasses& classes)
@@ -74,9 +78,13 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
                            WorldModel& world)
 {
   std::vector<TrackedObject>& objects = world.objects;
-  // Greedy nearest-centroid association, same class only, within match_distance.
+  // Greedy association, same class only: a cluster overlapping an object's camera hull first
+  // (a close object is seen in part, its view's centroid far from the whole object's), then the
+  // nearest camera-hull centroid within match_distance. Camera against camera: the LIDAR growth
+  // of the published footprint would shift the centroid.
   struct Pair
   {
+    bool overlap;
     double d;
     std::size_t c;
     std::size_t o;
@@ -90,15 +98,17 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
       {
         continue;
       }
-      const double d =
-          std::hypot(clusters[c].centroid.x - objects[o].centroid.x, clusters[c].centroid.y - objects[o].centroid.y);
-      if (d <= params_.match_distance)
+      const Point2 oc = polygonCentroid(objects[o].observed);
+      const double d = std::hypot(clusters[c].centroid.x - oc.x, clusters[c].centroid.y - oc.y);
+      const bool overlap = convexPolygonsOverlap(clusters[c].hull, objects[o].observed);
+      if (overlap || d <= params_.match_distance)
       {
-        pairs.push_back(Pair{ d, c, o });
+        pairs.push_back(Pair{ overlap, d, c, o });
       }
     }
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.overlap != b.overlap ? a.overlap : a.d < b.d; });
   std::vector<int> match_of_cluster(clusters.size(), -1);
   std::vector<bool> object_matched(objects.size(), false);
   for (const Pair& p : pairs)
@@ -122,12 +132,18 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     TrackedObject& obj = objects[match_of_cluster[c]];
     // The new view plus the old extent where it is not proven free now: a pushed object's
     // vacated cells are seen free and drop out, while parts out of view (too close, half out
-    // of the image, the hidden far side) are kept.
+    // of the image, the hidden far side) are kept. A hull vertex is a corner: its own cell and
+    // its neighbours are part floor (seen free beside the object), so the test is 1.5 cells inwards.
     std::vector<Point2> pts = cl.hull;
+    const Point2 inner = polygonCentroid(obj.observed);
     for (const Point2& v : obj.observed)
     {
+      const double dx = inner.x - v.x;
+      const double dy = inner.y - v.y;
+      const double len = std::hypot(dx, dy);
+      const double step = len > 1.5 * grid.resolution() ? 1.5 * grid.resolution() / len : 0.0;
       int i, j;
-      if (grid.worldToMap(v.x, v.y, i, j) && !world.provenFree(grid.index(i, j)))
+      if (grid.worldToMap(v.x + step * dx, v.y + step * dy, i, j) && !world.provenFree(grid.index(i, j)))
       {
         pts.push_back(v);
       }
@@ -219,41 +235,105 @@ void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world)
     }
     start = (k < scan.ends.size() && scan.hit[k]) ? k : k + 1;
   }
-  auto distance = [](const Polygon& poly, const Point2& p)
+  // Each hit is claimed by at most one object: the nearest camera hull among the objects whose
+  // surface its segment is. Another object's camera hull nearer than that never loses the hit.
+  std::vector<Polygon> grown;
+  grown.reserve(world.objects.size());
+  for (const TrackedObject& obj : world.objects)
   {
-    if (poly.size() >= 3 && pointInPolygon(poly, p.x, p.y))
+    grown.push_back(obj.observed);
+  }
+  std::vector<bool> attached(world.objects.size());
+  for (const auto& seg : segments)
+  {
+    for (std::size_t o = 0; o < world.objects.size(); ++o)
     {
-      return 0.0;
+      int on_surface = 0;
+      for (std::size_t k = seg.first; k < seg.second && on_surface < params_.lidar_attach_hits; ++k)
+      {
+        on_surface +=
+            distanceToPolygon(world.objects[o].observed, scan.ends[k].x, scan.ends[k].y) <= params_.lidar_attach ? 1
+                                                                                                                 : 0;
+      }
+      attached[o] = !world.objects[o].observed.empty() && on_surface >= params_.lidar_attach_hits;
     }
-    return distanceToPolygonBoundary(poly, p.x, p.y);
-  };
-  for (TrackedObject& obj : world.objects)
+    if (std::find(attached.begin(), attached.end(), true) == attached.end())
+    {
+      continue;
+    }
+    for (std::size_t k = seg.first; k < seg.second; ++k)
+    {
+      std::size_t best = world.objects.size();
+      double best_d = params_.lidar_growth;
+      double other_d = 1e300;  // nearest camera hull of an object this segment is not a surface of
+      for (std::size_t o = 0; o < world.objects.size(); ++o)
+      {
+        if (world.objects[o].observed.empty())
+        {
+          continue;
+        }
+        const double d = distanceToPolygon(world.objects[o].observed, scan.ends[k].x, scan.ends[k].y);
+        if (!attached[o])
+        {
+          other_d = std::min(other_d, d);
+        }
+        else if (d <= best_d)
+        {
+          best = o;
+          best_d = d;
+        }
+      }
+      if (best < world.objects.size() && best_d <= other_d)
+      {
+        grown[best].push_back(scan.ends[k]);
+      }
+    }
+  }
+  for (std::size_t o = 0; o < world.objects.size(); ++o)
   {
+    TrackedObject& obj = world.objects[o];
     if (obj.observed.empty())
     {
       continue;
     }
-    std::vector<Point2> pts = obj.observed;
-    for (const auto& seg : segments)
+    obj.footprint = grown[o].size() > obj.observed.size() ? convexHull(std::move(grown[o])) : obj.observed;
+    refresh(obj);
+  }
+}
+
+void ObjectTracker::pushOutOfRobot(WorldModel& world) const
+{
+  if (!world.robot_valid)
+  {
+    return;
+  }
+  const double rx = world.robot.x;
+  const double ry = world.robot.y;
+  for (TrackedObject& obj : world.objects)
+  {
+    if (obj.observed.size() < 3 || pointInPolygon(obj.observed, rx, ry))
     {
-      bool touches = false;
-      for (std::size_t k = seg.first; k < seg.second && !touches; ++k)
-      {
-        touches = distance(obj.observed, scan.ends[k]) <= params_.lidar_attach;
-      }
-      if (!touches)
-      {
-        continue;
-      }
-      for (std::size_t k = seg.first; k < seg.second; ++k)
-      {
-        if (distance(obj.observed, scan.ends[k]) <= params_.lidar_growth)
-        {
-          pts.push_back(scan.ends[k]);
-        }
-      }
+      continue;
     }
-    obj.footprint = pts.size() > obj.observed.size() ? convexHull(std::move(pts)) : obj.observed;
+    const Point2 q = closestPointOnBoundary(obj.observed, rx, ry);
+    const double d = std::hypot(q.x - rx, q.y - ry);
+    const double depth = world.robot_radius - d;
+    if (!(depth > 0.0) || d < 1e-6)
+    {
+      continue;
+    }
+    const double ux = (q.x - rx) / d;
+    const double uy = (q.y - ry) / d;
+    for (Point2& v : obj.observed)
+    {
+      v.x += depth * ux;
+      v.y += depth * uy;
+    }
+    for (Point2& v : obj.footprint)
+    {
+      v.x += depth * ux;
+      v.y += depth * uy;
+    }
     refresh(obj);
   }
 }

@@ -5,6 +5,12 @@
 
 namespace swipebot_costmap_layers
 {
+namespace
+{
+/// Cells before a LIDAR return that its ray does not prove free (the surface's own cells).
+constexpr double kFreeMarginCells = 1.5;
+}  // namespace
+
 void CostmapParams::validate() const
 {
   auto fail = [](const std::string& what) { throw std::invalid_argument("costmap parameter " + what); };
@@ -101,8 +107,11 @@ void SemanticCostmap::addScan(const ScanInput& scan)
     {
       continue;
     }
+    // Free evidence stops short of a return: an oblique ray crosses the cells that straddle the
+    // surface it hits just before its end cell, and those cells hold the object's edge.
+    const double free_reach = obs.hit.back() ? std::max(0.0, reach - kFreeMarginCells * grid.resolution()) : reach;
     int ei, ej;
-    grid.worldToMap(ex, ey, ei, ej);
+    grid.worldToMap(scan.sensor_x + free_reach * std::cos(a), scan.sensor_y + free_reach * std::sin(a), ei, ej);
     raytraceLine(grid, oi, oj, ei, ej, max_cells, [&](int i, int j) { world.free_epoch[grid.index(i, j)] = epoch; });
   }
   tracker_.growWithScan(obs, world);
@@ -119,8 +128,10 @@ void SemanticCostmap::setRobotPose(double x, double y)
   WorldModel& world = layered_.world();
   world.robot = Point2{ x, y };
   world.robot_valid = true;
-  // The robot's own disc holds no object: an object overlapping it is where the robot pushed it
-  // from (while pushing, the object is too close for the camera and the LIDAR).
+  // An object the robot drove into was pushed: it moves out of the robot's disc. Then the disc
+  // holds no object: cells of an object it still overlaps (the robot's centre inside it) are
+  // where the robot pushed it from.
+  tracker_.pushOutOfRobot(world);
   const CostmapGrid& grid = layered_.master();
   rasterizePolygon(grid, Polygon{ Point2{ x, y } }, params_.robot_radius,
                    [&](int i, int j) { world.free_epoch[grid.index(i, j)] = world.epoch; });

@@ -74,6 +74,7 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   t.match_distance = p.param("tracker/match_distance", t.match_distance);
   t.clear_fraction = p.param("tracker/clear_fraction", t.clear_fraction);
   t.lidar_attach = p.param("tracker/lidar_attach", t.lidar_attach);
+  t.lidar_attach_hits = p.param("tracker/lidar_attach_hits", t.lidar_attach_hits);
   t.lidar_growth = p.param("tracker/lidar_growth", t.lidar_growth);
   t.lidar_segment_gap = p.param("tracker/lidar_segment_gap", t.lidar_segment_gap);
   c.validate();

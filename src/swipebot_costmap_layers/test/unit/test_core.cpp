@@ -77,6 +77,24 @@ TEST(Geometry, ConvexHullAreaCentroid)
   EXPECT_NEAR(distanceToPolygonBoundary(hull, 1.5, 0.5), 0.5, 1e-12);
 }
 
+TEST(Geometry, ConvexOverlapAndDistance)
+{
+  const Polygon square = convexHull({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } });
+  const Polygon diamond = convexHull({ { 1.5, 0.5 }, { 2.0, 0.0 }, { 2.5, 0.5 }, { 2.0, 1.0 } });
+  EXPECT_FALSE(convexPolygonsOverlap(square, diamond));
+  // Axis-aligned bounding boxes overlap, the polygons do not: a separating diagonal.
+  const Polygon corner = convexHull({ { 1.05, 0.6 }, { 1.6, 0.05 }, { 1.6, 0.6 } });
+  EXPECT_FALSE(convexPolygonsOverlap(convexHull({ { 0, 0 }, { 1, 0 }, { 0, 1 } }), corner));
+  EXPECT_TRUE(convexPolygonsOverlap(square, convexHull({ { 0.9, 0.9 }, { 2, 0.9 }, { 2, 2 } })));
+  EXPECT_TRUE(convexPolygonsOverlap(square, convexHull({ { 0.2, 0.2 }, { 0.4, 0.2 }, { 0.3, 0.4 } })))
+      << "one inside the other";
+  EXPECT_TRUE(convexPolygonsOverlap(square, Polygon{ { 0.5, 0.5 } }));
+  EXPECT_FALSE(convexPolygonsOverlap(square, Polygon{ { 1.5, 0.5 } }));
+  EXPECT_FALSE(convexPolygonsOverlap(square, Polygon{}));
+  EXPECT_DOUBLE_EQ(distanceToPolygon(square, 0.5, 0.5), 0.0);
+  EXPECT_NEAR(distanceToPolygon(square, 1.5, 0.5), 0.5, 1e-12);
+}
+
 TEST(Geometry, RasterizeWithMarginAndShrink)
 {
   CostmapGrid g(100, 100, 0.05, 0.0, 0.0);

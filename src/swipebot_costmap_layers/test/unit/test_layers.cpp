@@ -305,3 +305,81 @@ TEST(StaticLayer, GrazingRaysDoNotEraseAWall)
     EXPECT_EQ(s.cost(x + 0.025, -1.08), kLethalObstacle) << "x = " << x;
   }
 }
+
+namespace
+{
+/// The heavy_box scenario: a small box at the right wall, a larger box in the middle, an unknown
+/// obstacle (label 0, the oil barrel) at the left wall, gaps of 0.08-0.1 m between all of them.
+synthetic::Scene heavyBoxScene()
+{
+  synthetic::Scene scene;
+  scene.boxes = { box(2.3, -1.15, 2.7, -0.55, 0.4), box(2.2, -0.45, 2.8, 0.55, 0.5), wall(2.2, 0.63, 2.8, 1.23),
+                  wall(-1.0, -1.35, 6.6, -1.25), wall(-1.0, 1.25, 6.6, 1.35) };
+  return scene;
+}
+
+struct Extent
+{
+  double min_y{ 1e9 }, max_y{ -1e9 };
+};
+
+Extent extentOf(const TrackedObject& o)
+{
+  Extent e;
+  for (const Point2& v : o.footprint)
+  {
+    e.min_y = std::min(e.min_y, v.y);
+    e.max_y = std::max(e.max_y, v.y);
+  }
+  return e;
+}
+}  // namespace
+
+TEST(Tracker, AdjacentObjectsKeepTheirOwnFootprintsAndIds)
+{
+  // The robot drives up to the blockers and lines up behind the small box, looking at them from
+  // several places; LIDAR hits of a neighbour, of the barrel or of the wall never join a
+  // footprint, and both boxes keep their ids.
+  test::Stack s;
+  synthetic::Scene scene = heavyBoxScene();
+  const double poses[][3] = { { 0.0, 0.0, 0.0 },   { 0.6, -0.3, -0.4 }, { 1.2, -0.6, -0.2 }, { 1.6, -0.85, 0.0 },
+                              { 1.8, -0.85, 0.0 }, { 1.2, 0.0, 0.3 },   { 1.7, 0.2, 0.0 },   { 1.9, 0.1, 0.0 } };
+  std::uint32_t small_id = 0, large_id = 0;
+  for (const auto& p : poses)
+  {
+    scene.robot_x = p[0];
+    scene.robot_y = p[1];
+    scene.robot_yaw = p[2];
+    for (int k = 0; k < 4; ++k)
+    {
+      s.see(scene);
+      s.scan(scene);
+    }
+    s.costmap.update();
+    const auto& objects = s.costmap.objects();
+    ASSERT_EQ(objects.size(), 2u) << "robot at " << p[0] << ", " << p[1];
+    for (const TrackedObject& o : objects)
+    {
+      const Extent e = extentOf(o);
+      const bool small = o.centroid.y < -0.5;
+      std::uint32_t& id = small ? small_id : large_id;
+      if (id == 0)
+      {
+        id = o.id;
+      }
+      EXPECT_EQ(o.id, id) << (small ? "small" : "large") << " box changed id at " << p[0] << ", " << p[1];
+      if (small)
+      {
+        EXPECT_GT(e.min_y, -1.19) << "the wall joined the small box at " << p[0] << ", " << p[1];
+        EXPECT_LT(e.max_y, -0.51) << "the large box joined the small box at " << p[0] << ", " << p[1];
+      }
+      else
+      {
+        EXPECT_GT(e.min_y, -0.49) << "the small box joined the large box at " << p[0] << ", " << p[1];
+        EXPECT_LT(e.max_y, 0.59) << "the barrel joined the large box at " << p[0] << ", " << p[1];
+        EXPECT_LT(e.min_y, -0.41) << "the large box lost a corner (partly seen) at " << p[0] << ", " << p[1];
+        EXPECT_GT(e.max_y, 0.51) << "the large box lost a corner (partly seen) at " << p[0] << ", " << p[1];
+      }
+    }
+  }
+}

@@ -91,7 +91,7 @@ TEST(CloudPipeline, SorRemovesOutliersAndKeepsTheBox)
   std::vector<std::uint8_t> data;
   synthetic::renderCloud(scene, cam, data);
   const Eigen::Isometry3d to_map = synthetic::cameraToMap(scene, cam);
-  // Isolated outliers (depth noise) 8 to 20 cm off the box's faces: within the clustering
+  // Isolated outliers (depth noise) 8 to 20 cm off the box's faces: within a 0.12 m clustering
   // distance of the box, so without SOR they join it and grow its footprint.
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> off(0.08, 0.2), along(-0.2, 0.2), uz(0.05, 0.3);
@@ -109,6 +109,7 @@ TEST(CloudPipeline, SorRemovesOutliersAndKeepsTheBox)
   {
     CostmapParams p;
     p.cloud.sor_mean_k = mean_k;
+    p.cloud.cluster_tolerance = 0.12;
     CloudPipeline pipeline;
     const auto cls = test::classes();
     pipeline.configure(p.cloud, cls);
@@ -171,8 +172,9 @@ TEST(CloudPipeline, BadInputIsCountedNotFatal)
   EXPECT_EQ(s.costmap.objects().size(), 1u);
 }
 
-TEST(Tracker, MovedFiveCentimetresKeepsIdAndOldCellsClear)
+TEST(Tracker, MovedTenCentimetresKeepsIdAndOldCellsClear)
 {
+  // Old extent is dropped where seen free 1.5 cells (7.5 cm) inside it: a push of 10 cm clears.
   test::Stack s;
   synthetic::Scene scene;
   scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2) };
@@ -181,14 +183,15 @@ TEST(Tracker, MovedFiveCentimetresKeepsIdAndOldCellsClear)
   ASSERT_EQ(s.costmap.objects().size(), 1u);
   const std::uint32_t id = s.costmap.objects()[0].id;
   EXPECT_EQ(s.id(1.61, 0.0), id);
-  scene.boxes = { box(1.65, -0.2, 2.05, 0.2, 0.2) };  // pushed 5 cm
+  scene.boxes = { box(1.7, -0.2, 2.1, 0.2, 0.2) };  // pushed 10 cm
   s.see(scene);
   s.costmap.update();
   ASSERT_EQ(s.costmap.objects().size(), 1u);
   EXPECT_EQ(s.costmap.objects()[0].id, id);
-  EXPECT_NEAR(s.costmap.objects()[0].centroid.x, 1.85, 0.04);
+  EXPECT_NEAR(s.costmap.objects()[0].centroid.x, 1.9, 0.04);
   EXPECT_EQ(s.id(1.61, 0.0), 0u) << "the old cells clear";
-  EXPECT_EQ(s.id(2.03, 0.0), id);
+  EXPECT_EQ(s.id(1.66, 0.0), 0u) << "the old cells clear";
+  EXPECT_EQ(s.id(2.08, 0.0), id);
 }
 
 TEST(Tracker, UnseenObjectsStayUntilTheirCellsAreSeenFree)
@@ -258,4 +261,37 @@ TEST(Tracker, TheRobotsOwnDiscProvesCellsFree)
   over.robot_yaw = M_PI;
   s.see(over);
   EXPECT_TRUE(s.costmap.objects().empty());
+}
+
+TEST(Tracker, APushedObjectMovesAheadOfTheRobotWithItsId)
+{
+  // Seen once from afar, then pushed 0.5 m in 4 cm steps while too close for the camera: only the
+  // LIDAR (its near face) and the robot's own motion tell where it is.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.45) };
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const std::uint32_t id = s.costmap.objects()[0].id;
+  const double area = s.costmap.objects()[0].area_m2;
+  for (int k = 0; k <= 12; ++k)
+  {
+    const double shift = 0.04 * k;
+    scene.boxes = { box(1.6 + shift, -0.2, 2.0 + shift, 0.2, 0.45) };
+    scene.robot_x = 1.6 + shift - 0.25;  // the robot's front touches the near face
+    s.scan(scene);
+    s.costmap.update();
+    ASSERT_EQ(s.costmap.objects().size(), 1u) << "after " << shift << " m";
+    const TrackedObject& o = s.costmap.objects()[0];
+    EXPECT_EQ(o.id, id);
+    double min_x = 1e9;
+    for (const Point2& v : o.footprint)
+    {
+      min_x = std::min(min_x, v.x);
+    }
+    EXPECT_NEAR(min_x, 1.6 + shift, 0.03) << "the near face follows the robot";
+    EXPECT_GT(o.area_m2, 0.8 * area);
+    EXPECT_LT(s.cost(1.62 + shift, 0.0), kInscribedInflatedObstacle) << "the face is the movable object, not lethal";
+  }
 }

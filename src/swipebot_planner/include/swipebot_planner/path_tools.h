@@ -62,7 +62,9 @@ struct PushLine
  * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
  * snapped to the nearest face normal of the footprint's minimum-area bounding rectangle when within snap_angle
  * (rad): pushing square onto a face keeps a box from turning. Among the faces within snap_angle the best aligned
- * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins. False when the path does not cross.
+ * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins; when none does and the crossing
+ * itself does not push clear either, the best-aligned face within 90 degrees that does (a diagonal approach must
+ * not drive the object into its neighbour). False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,

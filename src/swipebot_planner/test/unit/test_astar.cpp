@@ -449,6 +449,27 @@ TEST(PathTools, PushDirectionAvoidsDrivingTheObjectIntoAnObstacle)
   EXPECT_TRUE(sweepClear(grid, b.footprint, d, 0.5, 0.05));
 }
 
+TEST(PathTools, DiagonalApproachPushesSquareWhenTheCrossingWouldJam)
+{
+  // heavy_box: the plan comes from the lower right and crosses a wide box at 45 degrees, towards the
+  // barrel 0.08 m above it; no face is within snap_angle (0.5 rad). Pushing along the crossing jams the
+  // box against the barrel; pushing square onto its left face (+x) is clear.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.4, 3.4, 1.4, 2.0);
+  const MovableObject barrel = box(0, 2.8, 1.48, 3.4, 2.0, 0.0);
+  markLethal(&costs, b, 0.25);
+  markLethal(&costs, barrel, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  const Path path = { { 2.3, 0.2 }, { 3.5, 1.4 } };
+  Eigen::Vector2d d;
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d));  // no sweep check: the crossing itself
+  EXPECT_GT(d.y(), 0.5);
+  EXPECT_FALSE(sweepClear(grid, b.footprint, d, 0.5, 0.05)) << "control: the crossing jams";
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d, 0.5, 0.05));
+  EXPECT_NEAR(d.x(), 1.0, 1e-9);
+  EXPECT_NEAR(d.y(), 0.0, 1e-9);
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a

@@ -54,7 +54,8 @@ class CameraParams:
     width: int = 640
     height: int = 480
     fov_y_deg: float = 42.0
-    near: float = 0.1
+    near: float = 0.01
+    min_range: float = 0.17
     far: float = 10.0
     rate_hz: float = 10.0
 
@@ -63,8 +64,10 @@ class CameraParams:
         for key in ("width", "height"):
             if not isinstance(getattr(self, key), int) or getattr(self, key) < 16:
                 raise ValueError("camera.%s: expected an integer >= 16, got %r" % (key, getattr(self, key)))
-        if self.near >= self.far:
-            raise ValueError("camera.near must be below camera.far")
+        if not self.near < self.min_range < self.far:
+            raise ValueError(
+                "camera: expected near < min_range < far, got %r, %r, %r" % (self.near, self.min_range, self.far)
+            )
         if self.fov_y_deg >= 170:
             raise ValueError("camera.fov_y_deg: expected < 170, got %r" % self.fov_y_deg)
 
@@ -78,9 +81,11 @@ class Lidar:
         angles = params.angle_min + params.angle_increment * np.arange(params.count)
         self.local_dirs = np.stack([np.cos(angles), np.sin(angles), np.zeros_like(angles)], axis=1)
 
-    def scan(self, client: int, position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
-        """Ranges (float32, metres; +inf = no return within range_max) from a laser at position with
-        3x3 rotation (world frame)."""
+    def scan(self, client: int, position: np.ndarray, rotation: np.ndarray, own_body: int = -1) -> np.ndarray:
+        """Ranges (float32, metres) from a laser at position with 3x3 rotation (world frame), as
+        REP 117 says: +inf = no return within range_max, -inf = a surface closer than range_min (no
+        measurement; the ray must not be taken through it). own_body (the robot, which the laser sits
+        inside) is never a return."""
         p = self.params
         dirs = self.local_dirs @ rotation.T
         starts = position[None, :] + dirs * p.range_min
@@ -88,6 +93,15 @@ class Lidar:
         hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), numThreads=1, physicsClientId=client)
         fraction = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
         ranges = p.range_min + fraction * (p.range_max - p.range_min)
+        # A ray that starts inside an object (one pressed against the robot) passes through it: the
+        # short stretch from the laser to range_min says whether something other than the robot is there.
+        near = pb.rayTestBatch(
+            np.repeat(position[None, :], len(dirs), axis=0).tolist(),
+            starts.tolist(),
+            numThreads=1,
+            physicsClientId=client,
+        )
+        ranges[np.array([h[0] >= 0 and h[0] != own_body for h in near])] = -np.inf
         if p.noise_std > 0:
             ranges = ranges + p.noise_std * self.rng.standard_normal(ranges.shape)
         return ranges.astype(np.float32)

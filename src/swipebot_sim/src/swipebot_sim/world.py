@@ -247,7 +247,7 @@ class World:
     # -- sensors ------------------------------------------------------------------------------
     def scan(self) -> np.ndarray:
         pos, rot = self.robot.link_pose("laser")
-        return self.lidar.scan(self.client, pos, rot)
+        return self.lidar.scan(self.client, pos, rot, own_body=self.robot.body)
 
     def camera_intrinsics(self, width: int, height: int, fov_y_deg: float | None = None):
         """fx, fy, cx, cy of a render at width x height (default field of view: the camera's)."""
@@ -257,7 +257,11 @@ class World:
         c = self.params.camera
         view = render.view_matrix_from_optical(position, rotation)
         proj = render.projection_matrix(width, height, fov_y_deg, c.near, c.far)
-        return render.render(self.client, view, proj, width, height, c.near, c.far, self._label_lut)
+        rgb, depth, labels = render.render(self.client, view, proj, width, height, c.near, c.far, self._label_lut)
+        # A depth camera has a minimum range: a surface closer than that gives no depth (0), it does
+        # not let the camera see through it (a render with the near plane there would).
+        depth[depth < c.min_range] = 0.0
+        return rgb, depth, labels
 
     def render_robot_camera(self, width: int | None = None, height: int | None = None):
         """rgb, depth_m, labels from camera_color_optical_frame (default resolution: the camera's)."""

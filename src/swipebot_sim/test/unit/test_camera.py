@@ -75,3 +75,18 @@ def test_labels_and_depth_encoding(world):
     assert set(np.unique(labels)) == {0, 1}
     sky = world.render_camera((0.0, 0.0, 0.9), (0.0, 0.0, 5.0), 64, 48)[1]  # straight up: nothing
     assert np.all(sky == 0)
+
+
+def test_a_surface_closer_than_min_range_gives_no_depth_and_hides_what_is_behind(world):
+    # Pressed against the slab (as while pushing): the camera must not see through its face to the
+    # floor behind it, which would tell the costmap that the object is gone.
+    c = world.params.camera
+    eye, target = np.array([1.78, 0.1, 0.4]), np.array([2.5, 0.1, 0.4])
+    _rgb, depth, labels = world.render_camera(eye, target, 160, 120, 42.0)
+    centre = (slice(50, 70), slice(70, 90))
+    assert np.all(labels[centre] == 1), "the slab fills the middle of the image"
+    assert np.all(depth[centre] == 0.0), "closer than min_range %.2f m: no return" % c.min_range
+    assert not np.any((depth > 0) & (depth < c.min_range))
+    # Control: a step back, beyond min_range, the same pixels measure the face.
+    _rgb, depth, _labels = world.render_camera(eye - np.array([0.3, 0.0, 0.0]), target, 160, 120, 42.0)
+    assert np.all(depth[centre] > c.min_range)
