@@ -46,6 +46,12 @@ tracker:
   lidar_attach_hits: 3          #    is a surface of the object (a neighbour 0.08 m away is not)
   lidar_growth: 0.25            # m: its hits up to this far from the camera hull join the footprint (0 = off)
   lidar_segment_gap: 0.08       # m: consecutive hits closer than this are one surface
+  # Objects do not interpenetrate: a cluster with fewer than part_ratio of the voxels of the
+  # clusters of one other class within part_gap of it, and its centroid inside their joint hull,
+  # is a mislabelled part of that object (a network calls a patch of a box "vase") and joins it
+  # (part_ratio 0 = off). A real object beside another lies outside its hull.
+  part_ratio: 0.34
+  part_gap: 0.07                # m
 
 # Layers, in update order (costmap_2d's plugins list); each reads ~<name>/<key>.
 plugins:

@@ -23,6 +23,9 @@ struct TrackerParams
   double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint,
                                      ///<    unless another object's camera hull is nearer
   double lidar_segment_gap{ 0.08 };  ///< m: consecutive hits closer than this are one segment (one surface)
+  double part_ratio{ 0.34 };         ///< a cluster with fewer than this fraction of the voxels of the
+  double part_gap{ 0.07 };           ///< clusters of one other class within part_gap (m) of it, its centroid
+                                     ///< inside their joint hull, is a mislabelled part of that object
   void validate() const;
 };
 
@@ -54,6 +57,11 @@ public:
 
   bool setState(WorldModel& world, std::uint32_t id, std::uint8_t state, std::string& message) const;
   void clear(WorldModel& world);
+
+  /// Joins each cluster that is a mislabelled part of an object of another class (see part_ratio)
+  /// to it: objects do not interpenetrate, a segmentation network's labels do (a patch of a box
+  /// called "vase", which also splits the box's own cluster in two).
+  void mergeMislabelledParts(std::vector<Cluster>& clusters) const;
 
 private:
   void refresh(TrackedObject& obj) const;  ///< state and push cost from class and feedback

@@ -26,6 +26,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameter lidar_attach_hits must be >= 1");
   }
+  if (!(part_ratio >= 0.0 && part_ratio < 1.0 && part_gap >= 0.0))
+  {
+    throw std::invalid_argument("tracker parameters part_ratio must be in [0, 1), part_gap >= 0");
+  }
 }
 
 void ObjectTracker::configure(const TrackerParams& params, const swipebot_msgs::SemanticClasses& classes)
@@ -72,6 +76,136 @@ double ObjectTracker::freeFraction(const TrackedObject& obj, const CostmapGrid& 
     rasterizePolygon(grid, obj.footprint, 0.0, count);
   }
   return total == 0 ? 0.0 : static_cast<double>(free) / total;
+}
+
+namespace
+{
+double hullGap(const Polygon& a, const Polygon& b)
+{
+  if (convexPolygonsOverlap(a, b))
+  {
+    return 0.0;
+  }
+  double d = 1e300;
+  for (const Point2& v : a)
+  {
+    d = std::min(d, distanceToPolygon(b, v.x, v.y));
+  }
+  for (const Point2& v : b)
+  {
+    d = std::min(d, distanceToPolygon(a, v.x, v.y));
+  }
+  return d;
+}
+
+std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t k)
+{
+  while (parent[k] != k)
+  {
+    parent[k] = parent[parent[k]];
+    k = parent[k];
+  }
+  return k;
+}
+}  // namespace
+
+void ObjectTracker::mergeMislabelledParts(std::vector<Cluster>& clusters) const
+{
+  if (params_.part_ratio <= 0.0 || clusters.size() < 2)
+  {
+    return;
+  }
+  // A cluster P is a mislabelled part when the clusters of one other class C that touch it (hulls
+  // within part_gap: the network's patch splits the object's own clusters) hold more than
+  // 1 / part_ratio times its voxels and their joint hull contains P's centroid (a real object
+  // beside them lies outside it). P and those clusters become one object of class C.
+  std::vector<std::size_t> parent(clusters.size());
+  for (std::size_t k = 0; k < parent.size(); ++k)
+  {
+    parent[k] = k;
+  }
+  for (std::size_t p = 0; p < clusters.size(); ++p)
+  {
+    const Cluster& part = clusters[p];
+    std::vector<std::uint8_t> classes;
+    for (std::size_t q = 0; q < clusters.size(); ++q)
+    {
+      if (clusters[q].class_id != part.class_id &&
+          std::find(classes.begin(), classes.end(), clusters[q].class_id) == classes.end())
+      {
+        classes.push_back(clusters[q].class_id);
+      }
+    }
+    for (const std::uint8_t c : classes)
+    {
+      std::vector<std::size_t> touching;
+      std::vector<Point2> joint;
+      std::size_t voxels = 0;
+      for (std::size_t q = 0; q < clusters.size(); ++q)
+      {
+        if (clusters[q].class_id == c && hullGap(part.hull, clusters[q].hull) <= params_.part_gap)
+        {
+          touching.push_back(q);
+          joint.insert(joint.end(), clusters[q].hull.begin(), clusters[q].hull.end());
+          voxels += clusters[q].num_voxels;
+        }
+      }
+      if (touching.empty() || static_cast<double>(part.num_voxels) >= params_.part_ratio * static_cast<double>(voxels))
+      {
+        continue;
+      }
+      const Polygon hull = convexHull(std::move(joint));
+      if (hull.size() < 3 || !pointInPolygon(hull, part.centroid.x, part.centroid.y))
+      {
+        continue;
+      }
+      for (const std::size_t q : touching)
+      {
+        parent[findRoot(parent, q)] = findRoot(parent, p);
+      }
+      break;
+    }
+  }
+  std::vector<Cluster> merged;
+  std::vector<int> slot(clusters.size(), -1);
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+  {
+    const std::size_t r = findRoot(parent, k);
+    if (slot[r] < 0)
+    {
+      slot[r] = static_cast<int>(merged.size());
+      merged.emplace_back();
+    }
+  }
+  // Class of each merged object: the class with the most voxels in it.
+  std::vector<std::vector<std::pair<std::uint8_t, std::size_t>>> votes(merged.size());
+  std::vector<std::vector<Point2>> points(merged.size());
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+  {
+    const int m = slot[findRoot(parent, k)];
+    auto& v = votes[m];
+    auto it = std::find_if(v.begin(), v.end(), [&](const auto& e) { return e.first == clusters[k].class_id; });
+    if (it == v.end())
+    {
+      v.emplace_back(clusters[k].class_id, clusters[k].num_voxels);
+    }
+    else
+    {
+      it->second += clusters[k].num_voxels;
+    }
+    points[m].insert(points[m].end(), clusters[k].hull.begin(), clusters[k].hull.end());
+    merged[m].num_voxels += clusters[k].num_voxels;
+  }
+  for (std::size_t m = 0; m < merged.size(); ++m)
+  {
+    merged[m].class_id = std::max_element(votes[m].begin(), votes[m].end(),
+                                          [](const auto& a, const auto& b) { return a.second < b.second; })
+                             ->first;
+    merged[m].hull = convexHull(std::move(points[m]));
+    merged[m].area_m2 = polygonArea(merged[m].hull);
+    merged[m].centroid = polygonCentroid(merged[m].hull);
+  }
+  clusters = std::move(merged);
 }
 
 void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s, const CostmapGrid& grid,

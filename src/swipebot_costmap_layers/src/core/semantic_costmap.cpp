@@ -69,6 +69,7 @@ std::vector<Cluster> SemanticCostmap::addCloud(const CloudView& cloud, const Eig
                                                double stamp_s, CloudStats* stats)
 {
   std::vector<Cluster> clusters = pipeline_.process(cloud, cloud_to_map, layered_.master(), layered_.world(), stats);
+  tracker_.mergeMislabelledParts(clusters);
   tracker_.update(clusters, stamp_s, layered_.master(), layered_.world());
   if (!last_scan_.ends.empty())
   {

@@ -295,3 +295,25 @@ TEST(Tracker, APushedObjectMovesAheadOfTheRobotWithItsId)
     EXPECT_LT(s.cost(1.62 + shift, 0.0), kInscribedInflatedObstacle) << "the face is the movable object, not lethal";
   }
 }
+
+TEST(Tracker, AMislabelledPatchOfABoxIsPartOfTheBox)
+{
+  // A network calls a patch of a box's face "glass vase": one object (a box), not a fragile object
+  // inside a movable one. A real vase beside the box stays a vase.
+  const auto classes = test::classes();
+  const std::uint32_t vase = 4;
+  ASSERT_EQ(classes.find(vase)->name, "glass_vase");
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.35, 2.0, 0.35, 0.45), box(1.595, -0.06, 1.6, 0.06, 0.3, vase) };
+  s.see(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].class_name, "box");
+  EXPECT_EQ(s.costmap.objects()[0].state, kStateMovable);
+  test::Stack control;
+  synthetic::Scene apart;
+  apart.boxes = { box(1.6, -0.35, 2.0, 0.35, 0.45), box(1.6, 0.5, 1.8, 0.7, 0.4, vase) };
+  control.see(apart);
+  ASSERT_EQ(control.costmap.objects().size(), 2u) << "a vase 0.15 m beside the box is its own object";
+}
