@@ -13,6 +13,7 @@ import csv
 import dataclasses
 import json
 import os
+import signal
 import subprocess
 import sys
 
@@ -43,6 +44,20 @@ def runs_for(args) -> list[dict]:
     return runs
 
 
+def stop_run(proc: subprocess.Popen, grace: float = 30.0) -> int:
+    """Stops a bringup run the way Ctrl-C does: SIGINT (bringup shuts its nodes and master down),
+    then SIGTERM, then SIGKILL. A SIGKILL first would leave bringup's nodes running as orphans."""
+    for sig, wait in ((signal.SIGINT, grace), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        if proc.poll() is not None:
+            break
+        proc.send_signal(sig)
+        try:
+            proc.wait(timeout=wait)
+        except subprocess.TimeoutExpired:
+            continue
+    return proc.wait()
+
+
 def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
     run_dir = os.path.join(out_dir, "runs", run["name"])
     cmd = [
@@ -52,7 +67,14 @@ def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
     ]  # fmt: skip
     os.makedirs(run_dir, exist_ok=True)
     with open(os.path.join(run_dir, "bringup.log"), "w") as log:
-        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=timeout + 300)
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+        try:
+            rc = proc.wait(timeout=timeout + 300)
+        except subprocess.TimeoutExpired:
+            rc = stop_run(proc)
+        except BaseException:  # Ctrl-C / SIGTERM of evaluate: the run's nodes go down with it
+            stop_run(proc)
+            raise
     record_path = os.path.join(run_dir, "run.json")
     if os.path.exists(record_path):
         with open(record_path) as f:
@@ -78,6 +100,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")
+    signal.signal(signal.SIGTERM, signal.getsignal(signal.SIGINT))  # SIGTERM stops cleanly, as Ctrl-C
     from tqdm import tqdm
 
     os.makedirs(args.out, exist_ok=True)

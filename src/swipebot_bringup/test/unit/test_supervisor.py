@@ -58,3 +58,40 @@ def test_optional_child_death_is_not_fatal(tmp_path):
     child.process.wait(timeout=10)
     sup.check()  # no exception
     assert sup.dead() == [child]
+
+
+def test_evaluate_stops_a_run_with_sigint_so_it_can_clean_up(tmp_path):
+    # evaluate interrupted (Ctrl-C, SIGTERM, a run past its time): the run gets SIGINT first, as from a
+    # terminal, so that bringup shuts its nodes down; a SIGKILL would leave them running as orphans.
+    import subprocess
+
+    from swipebot_bringup.batch import stop_run
+
+    done = tmp_path / "cleaned_up"
+    script = (
+        "import signal, sys, time\n"
+        "def bye(*_):\n"
+        "    open(%r, 'w').write('ok')\n"
+        "    sys.exit(0)\n"
+        "signal.signal(signal.SIGINT, bye)\n"
+        "print('ready', flush=True)\n"
+        "time.sleep(60)\n" % str(done)
+    )
+    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "ready"
+    t0 = time.time()
+    assert stop_run(proc, grace=10.0) == 0
+    assert done.read_text() == "ok"
+    assert time.time() - t0 < 10.0
+    # a run that ignores SIGINT is still stopped (SIGTERM)
+    stubborn = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); print('r', flush=True); time.sleep(60)",
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    stubborn.stdout.readline()
+    assert stop_run(stubborn, grace=0.5) != 0
