@@ -26,6 +26,10 @@ push_lateral_tolerance: 0.1     # m: the robot this close to the push line (and 
 push_snap_angle: 0.5            # rad: a push direction this close to a footprint face's normal pushes square onto it
 push_sweep_distance: 0.5        # m: among those faces the best aligned whose push moves the footprint this far without
                                 #   covering another obstacle's lethal cell wins (the best aligned when every one jams)
+push_jam_distance: 0.2          # m: a push that stalls (current or progress) after the object's centroid moved this far
+                                #   since the push began is a jam (driven into something unseen), not a too-heavy object:
+                                #   back off and push it another way (never within 45 degrees of a jammed direction)
+push_max_jams: 2                # jams per object before its next stall counts as too heavy after all
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -10,6 +10,7 @@ namespace swipebot_planner
 namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kCos45 = 0.70710678118654752;  // a push within 45 degrees of a jammed one is that push
 
 /** Calls fn(point, ds) at the midpoints of sub-steps of at most `step` metres along a -> b; stops on false. */
 template <typename Fn>
@@ -294,8 +295,10 @@ bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
 
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance, double margin)
+                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
 {
+  const auto excluded = [&jammed](const Eigen::Vector2d& v)
+  { return std::any_of(jammed.begin(), jammed.end(), [&v](const Eigen::Vector2d& j) { return v.dot(j) > kCos45; }); };
   bool inside = false, done = false;
   Eigen::Vector2d entry(0.0, 0.0), last(0.0, 0.0);
   for (size_t i = 1; i < path.size() && !done; ++i)
@@ -356,7 +359,7 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
     std::vector<std::pair<double, Eigen::Vector2d>> faces;
     for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
     {
-      if (face.dot(along) > std::cos(snap_angle))
+      if (face.dot(along) > std::cos(snap_angle) && !excluded(face))
       {
         faces.emplace_back(face.dot(along), face);
       }
@@ -371,19 +374,29 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
     {
       d = clear->second;
     }
-    else if (sweep_distance > 0.0 && !sweepClear(grid, footprint, d, sweep_distance, margin))
+    else if (excluded(d) || (sweep_distance > 0.0 && !sweepClear(grid, footprint, d, sweep_distance, margin)))
     {
       // Neither a face near the crossing nor the crossing itself pushes clear (a diagonal approach
-      // would drive the object into its neighbour): the best-aligned face within 90 degrees that does.
+      // would drive the object into its neighbour, or it jammed that way before): the best-aligned
+      // face within 90 degrees that does, else the best-aligned one not jammed.
       Eigen::Vector2d best = faces.empty() ? d : faces.front().second;
-      double best_dot = -kInf;
+      double best_clear = -kInf, best_any = -kInf;
       for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
       {
-        if (face.dot(along) > 0.0 && face.dot(along) > best_dot &&
-            sweepClear(grid, footprint, face, sweep_distance, margin))
+        const double dot = face.dot(along);
+        if (dot <= 0.0 || excluded(face))
+        {
+          continue;
+        }
+        if (dot > best_clear && sweepClear(grid, footprint, face, sweep_distance, margin))
         {
           best = face;
-          best_dot = face.dot(along);
+          best_clear = dot;
+        }
+        else if (!std::isfinite(best_clear) && dot > best_any)
+        {
+          best = face;
+          best_any = dot;
         }
       }
       d = best;

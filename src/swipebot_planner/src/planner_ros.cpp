@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseActionGoal.h>
@@ -43,6 +44,10 @@ std::string NodeParams::validate() const
   {
     return "push_run_up, push_snap_angle and push_sweep_distance must be >= 0, push_lateral_tolerance > 0";
   }
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0)
+  {
+    return "push_jam_distance must be > 0 and push_max_jams >= 0";
+  }
   return "";
 }
 
@@ -82,6 +87,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_lateral_tolerance", n.push_lateral_tolerance);
   get("push_snap_angle", n.push_snap_angle);
   get("push_sweep_distance", n.push_sweep_distance);
+  get("push_jam_distance", n.push_jam_distance);
+  get("push_max_jams", n.push_max_jams);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -200,7 +207,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     planner_(config.astar),
     approach_planner_(config.astar),
     pursuit_(config.pursuit),
-    supervisor_(config.supervisor)
+    supervisor_(config.supervisor),
+    jams_(config.node.push_jam_distance, config.node.push_max_jams)
 {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
@@ -309,6 +317,7 @@ void PlannerRos::goalCallback()
   planner_.invalidate();
   push_dirs_.clear();
   lined_up_.clear();
+  jams_.reset();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -512,7 +521,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   {
     Eigen::Vector2d direction;
     if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction,
-                       config_.node.push_sweep_distance, config_.grid.footprint_margin))
+                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)))
     {
       return;
     }
@@ -640,7 +649,36 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   obs.current_limit = currents_.limit;
   decision_ = supervisor_.update(obs);
 
-  if (decision_.report_too_heavy)
+  const auto object_of = [this](uint32_t id)
+  {
+    const auto it = std::find_if(objects_.begin(), objects_.end(),
+                                 [id](const swipebot_msgs::SemanticObject& o) { return id != 0 && o.id == id; });
+    return it == objects_.end() ? nullptr : &*it;
+  };
+  if (decision_.mode == Mode::kPushing)
+  {
+    if (const swipebot_msgs::SemanticObject* o = object_of(decision_.pushed_object))
+    {
+      jams_.pushing(o->id, Eigen::Vector2d(o->centroid.x, o->centroid.y));
+    }
+  }
+  double moved = 0.0;
+  const swipebot_msgs::SemanticObject* stalled =
+      decision_.report_too_heavy ? object_of(decision_.heavy_object) : nullptr;
+  if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
+  {
+    // It moved, then stalled: jammed against something it was pushed into, not too heavy. Back off and push
+    // it another way (its jammed direction is excluded from now on).
+    push_dirs_.clear();
+    lined_up_.clear();
+    path_.clear();
+    planner_.invalidate();
+    char text[96];
+    std::snprintf(text, sizeof(text), "object %u jammed after moving %.2f m (", stalled->id, moved);
+    last_failure_ = text + decision_.reason + "), pushing it another way";
+    ROS_WARN("planner: %s", last_failure_.c_str());
+  }
+  else if (decision_.report_too_heavy)
   {
     swipebot_msgs::ObjectFeedback feedback;
     feedback.header.stamp = now;

@@ -266,4 +266,56 @@ Decision PushSupervisor::update(const Observation& obs)
   return classify(obs);
 }
 
+JamMemory::JamMemory(double jam_distance, int max_jams) : jam_distance_(jam_distance), max_jams_(max_jams)
+{
+}
+
+void JamMemory::configure(double jam_distance, int max_jams)
+{
+  jam_distance_ = jam_distance;
+  max_jams_ = max_jams;
+  reset();
+}
+
+void JamMemory::reset()
+{
+  start_.clear();
+  jams_.clear();
+}
+
+void JamMemory::pushing(uint32_t id, const Eigen::Vector2d& centroid)
+{
+  start_.emplace(id, centroid);
+}
+
+bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved)
+{
+  const auto start = start_.find(id);
+  const Eigen::Vector2d shift =
+      start == start_.end() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(centroid - start->second);
+  if (moved)
+  {
+    *moved = shift.norm();
+  }
+  if (start == start_.end())
+  {
+    return false;
+  }
+  start_.erase(start);
+  std::vector<Eigen::Vector2d>& jams = jams_[id];
+  if (!(shift.norm() >= jam_distance_) || static_cast<int>(jams.size()) >= max_jams_)
+  {
+    return false;
+  }
+  jams.push_back(shift.normalized());
+  return true;
+}
+
+const std::vector<Eigen::Vector2d>& JamMemory::jammed(uint32_t id) const
+{
+  static const std::vector<Eigen::Vector2d> kNone;
+  const auto it = jams_.find(id);
+  return it == jams_.end() ? kNone : it->second;
+}
+
 }  // namespace swipebot_planner

@@ -204,12 +204,19 @@ class Recorder:
 
 
 def shortest_path(
-    scenario, classes, resolution: float = 0.05, robot_radius: float = 0.25, max_push_force: float | None = None
+    scenario,
+    classes,
+    resolution: float = 0.05,
+    robot_radius: float = 0.25,
+    max_push_force: float | None = None,
+    keep_out: bool = False,
 ) -> float | None:
     """L* for INS: walls and non-movable objects stay, movable objects are removed.
 
     With ``max_push_force`` (N), movable objects whose sliding friction (mass * g * friction)
-    exceeds it stay too: then a length means the scenario is solvable by pushing.
+    exceeds it stay too: then a length means the scenario is solvable by pushing. With
+    ``keep_out``, fragile objects also keep their class's ``keep_out_m`` margin (the clearance
+    the stack never gives up), so that a length means solvable without passing closer.
     """
     import numpy as np
 
@@ -239,7 +246,9 @@ def shortest_path(
         except KeyError:
             cls = None
         too_heavy = max_push_force is not None and obj.mass * 9.81 * obj.friction > max_push_force
-        if cls is None or not cls.movable or too_heavy:
+        if keep_out and cls is not None and cls.fragile and cls.keep_out_m > 0:
+            blocked |= ev.inflate(fill_polygon(obj.footprint()), int(round(cls.keep_out_m / resolution)))
+        elif cls is None or not cls.movable or too_heavy:
             blocked |= fill_polygon(obj.footprint())
     blocked = ev.inflate(blocked, int(math.ceil(robot_radius / resolution)))
     start = (scenario.robot_start.x, scenario.robot_start.y)
@@ -471,7 +480,7 @@ class Bringup:
         if self._reference is None:
             self._reference = (
                 shortest_path(self.scenario, classes),
-                shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N) is not None,
+                shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N, keep_out=True) is not None,
             )
         return self._reference
 

@@ -70,3 +70,17 @@ def test_solvability_counts_only_pushable_objects():
     assert shortest_path(load_scenario("heavy_box"), classes, max_push_force=70.0) is not None  # box_light
     assert shortest_path(load_scenario("impassable"), classes, max_push_force=70.0) is None  # 150 kg box
     assert shortest_path(load_scenario("impassable"), classes) is not None  # L*: movable boxes removed
+
+
+def test_solvability_keeps_the_fragile_keep_out():
+    # A vase in the middle of a 1.6 m corridor leaves 0.7 m each side: room for the robot (0.5 m)
+    # but not for the robot plus the vase's keep-out margin (0.3 m).
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import Corridor, ObjectSpec, Pose2D, Scenario
+
+    classes = load_semantic_classes()
+    vase = ObjectSpec("vase", "glass_vase", (0.2, 0.2, 0.4), 3.0, Pose2D(2.0, 0.0, 0.0))
+    sc = Scenario("narrow_vase", Pose2D(0.0, 0.0, 0.0), Pose2D(4.0, 0.0, 0.0), (vase,), Corridor(6.0, 1.6))
+    assert classes.by_name("glass_vase").keep_out_m == pytest.approx(0.3)
+    assert shortest_path(sc, classes, max_push_force=70.0) is not None
+    assert shortest_path(sc, classes, max_push_force=70.0, keep_out=True) is None

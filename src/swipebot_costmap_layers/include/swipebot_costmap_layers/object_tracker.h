@@ -65,6 +65,9 @@ public:
 
 private:
   void refresh(TrackedObject& obj) const;  ///< state and push cost from class and feedback
+  /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
+  /// other's camera hull, become the older one.
+  void mergeInterpenetrating(std::vector<TrackedObject>& objects) const;
   double freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
 
   TrackerParams params_;

@@ -243,7 +243,9 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   }
   std::sort(pairs.begin(), pairs.end(),
             [](const Pair& a, const Pair& b) { return a.overlap != b.overlap ? a.overlap : a.d < b.d; });
-  std::vector<int> match_of_cluster(clusters.size(), -1);
+  constexpr int kUnmatched = -1;      // a new object
+  constexpr int kPartOfMatched = -2;  // joins the object that another cluster matched (extra_parts)
+  std::vector<int> match_of_cluster(clusters.size(), kUnmatched);
   std::vector<bool> object_matched(objects.size(), false);
   for (const Pair& p : pairs)
   {
@@ -253,6 +255,22 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     }
     match_of_cluster[p.c] = static_cast<int>(p.o);
     object_matched[p.o] = true;
+  }
+  // Objects do not interpenetrate: a further cluster of the same class whose centroid lies inside
+  // an object's camera hull is another part of that object (a close box seen in two pieces), not a
+  // new object beside it.
+  std::vector<std::vector<std::size_t>> extra_parts(objects.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+  {
+    for (std::size_t o = 0; o < objects.size() && match_of_cluster[c] == kUnmatched; ++o)
+    {
+      if (object_matched[o] && clusters[c].class_id == objects[o].class_id && objects[o].observed.size() >= 3 &&
+          pointInPolygon(objects[o].observed, clusters[c].centroid.x, clusters[c].centroid.y))
+      {
+        extra_parts[o].push_back(c);
+        match_of_cluster[c] = kPartOfMatched;
+      }
+    }
   }
 
   std::vector<bool> remove(objects.size(), false);
@@ -269,6 +287,10 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     // of the image, the hidden far side) are kept. A hull vertex is a corner: its own cell and
     // its neighbours are part floor (seen free beside the object), so the test is 1.5 cells inwards.
     std::vector<Point2> pts = cl.hull;
+    for (const std::size_t part : extra_parts[match_of_cluster[c]])
+    {
+      pts.insert(pts.end(), clusters[part].hull.begin(), clusters[part].hull.end());
+    }
     const Point2 inner = polygonCentroid(obj.observed);
     for (const Point2& v : obj.observed)
     {
@@ -303,7 +325,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     }
     for (std::size_t c = 0; c < clusters.size(); ++c)
     {
-      if (match_of_cluster[c] < 0 && clusters[c].hull.size() >= 3 &&
+      if (match_of_cluster[c] == kUnmatched && clusters[c].hull.size() >= 3 &&
           pointInPolygon(clusters[c].hull, objects[o].centroid.x, objects[o].centroid.y))
       {
         remove[o] = true;
@@ -322,7 +344,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   }
   for (std::size_t c = 0; c < clusters.size(); ++c)
   {
-    if (match_of_cluster[c] >= 0)
+    if (match_of_cluster[c] != kUnmatched)
     {
       continue;
     }
@@ -337,12 +359,58 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     kept.push_back(std::move(obj));
   }
   objects = std::move(kept);
+  mergeInterpenetrating(objects);
   ++world.epoch;
   if (world.epoch == 0)
   {
     std::fill(world.free_epoch.begin(), world.free_epoch.end(), 0);
     world.epoch = 1;
   }
+}
+
+void ObjectTracker::mergeInterpenetrating(std::vector<TrackedObject>& objects) const
+{
+  // Two objects of one class, the camera-hull centroid of one inside the other's camera hull, are
+  // one object seen in pieces (a track born from a partial view): the older id (lower) takes in the
+  // younger's extent, and its too-heavy feedback when the younger had it.
+  std::sort(objects.begin(), objects.end(), [](const TrackedObject& a, const TrackedObject& b) { return a.id < b.id; });
+  std::vector<bool> gone(objects.size(), false);
+  for (std::size_t a = 0; a < objects.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < objects.size() && !gone[a]; ++b)
+    {
+      TrackedObject& older = objects[a];
+      const TrackedObject& younger = objects[b];
+      if (gone[b] || older.class_id != younger.class_id || older.observed.size() < 3 || younger.observed.size() < 3)
+      {
+        continue;
+      }
+      const Point2 co = polygonCentroid(older.observed), cy = polygonCentroid(younger.observed);
+      if (!pointInPolygon(older.observed, cy.x, cy.y) && !pointInPolygon(younger.observed, co.x, co.y))
+      {
+        continue;
+      }
+      std::vector<Point2> pts = older.observed;
+      pts.insert(pts.end(), younger.observed.begin(), younger.observed.end());
+      older.observed = convexHull(std::move(pts));
+      older.footprint = older.observed;
+      older.too_heavy = older.too_heavy || younger.too_heavy;
+      older.last_seen_s = std::max(older.last_seen_s, younger.last_seen_s);
+      older.times_seen += younger.times_seen;
+      refresh(older);
+      gone[b] = true;
+    }
+  }
+  std::vector<TrackedObject> kept;
+  kept.reserve(objects.size());
+  for (std::size_t k = 0; k < objects.size(); ++k)
+  {
+    if (!gone[k])
+    {
+      kept.push_back(std::move(objects[k]));
+    }
+  }
+  objects = std::move(kept);
 }
 
 void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world) const

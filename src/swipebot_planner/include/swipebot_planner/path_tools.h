@@ -64,11 +64,13 @@ struct PushLine
  * (rad): pushing square onto a face keeps a box from turning. Among the faces within snap_angle the best aligned
  * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins; when none does and the crossing
  * itself does not push clear either, the best-aligned face within 90 degrees that does (a diagonal approach must
- * not drive the object into its neighbour). False when the path does not cross.
+ * not drive the object into its neighbour). Directions within 45 degrees of a jammed one (unit vectors: pushes
+ * of this object that stalled after it had moved, JamMemory) are never chosen while another face within 90 degrees
+ * of the crossing is left. False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance = 0.0, double margin = 0.1);
+                   double sweep_distance = 0.0, double margin = 0.1, const std::vector<Eigen::Vector2d>& jammed = {});
 
 /**
  * True when the footprint pushed sweep distance (m) along direction covers no lethal cell of the raw costmap

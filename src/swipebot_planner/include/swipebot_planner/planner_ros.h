@@ -51,6 +51,8 @@ struct NodeParams
   double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
   double push_snap_angle = 0.5;           // rad: push directions this close to a face normal push square onto it
   double push_sweep_distance = 0.5;       // m: a face whose push drives the object into an obstacle this soon loses
+  double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
+  int push_max_jams = 2;                  // jams per object (each pushes it another way next) before too heavy
   std::string validate() const;
 };
 
@@ -122,6 +124,7 @@ private:
   AStarPlanner planner_;
   AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
+  JamMemory jams_;                                 // stalled pushes of objects that had moved: push another way
   std::set<uint32_t> lined_up_;                    // objects the robot is lined up behind (hysteresis)
   PurePursuit pursuit_;
   PushSupervisor supervisor_;

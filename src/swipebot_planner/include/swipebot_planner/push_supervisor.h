@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -115,6 +117,39 @@ private:
   double stuck_time_ = 0.0;
   Eigen::Vector2d back_off_start_{ 0.0, 0.0 };
   double back_off_time_ = 0.0;
+};
+
+/**
+ * Tells a jammed push from a too-heavy object when a push stalls. The current rises the same way in both;
+ * what differs is that a light object moved before it stalled (against a wall or a neighbour the camera
+ * could not see past it), while a too-heavy one never did. A jam is remembered as the direction the object
+ * moved, so that the next push of it goes another way (pushDirection's jammed directions).
+ */
+class JamMemory
+{
+public:
+  /** jam_distance: m the object's centroid must have moved since its push began for a stall to be a jam;
+   *  max_jams: jams per object before a stall counts as too heavy after all (0 = every stall is too heavy). */
+  JamMemory(double jam_distance = 0.2, int max_jams = 2);
+  void configure(double jam_distance, int max_jams);
+  /** Forget everything (new goal). */
+  void reset();
+  /** While pushing object id: its centroid when this push began is kept (the first call since the last stall). */
+  void pushing(uint32_t id, const Eigen::Vector2d& centroid);
+  /**
+   * A push of id stalled with its centroid now at centroid: true when it is a jam (moved at least jam_distance
+   * since the push began, fewer than max_jams so far), remembering the direction it moved; false when the
+   * object is too heavy. Either way the next push starts afresh. moved (optional): m it moved.
+   */
+  bool stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved = nullptr);
+  /** Unit directions of the jams of id so far (empty when none). */
+  const std::vector<Eigen::Vector2d>& jammed(uint32_t id) const;
+
+private:
+  double jam_distance_;
+  int max_jams_;
+  std::map<uint32_t, Eigen::Vector2d> start_;
+  std::map<uint32_t, std::vector<Eigen::Vector2d>> jams_;
 };
 
 }  // namespace swipebot_planner

@@ -470,6 +470,28 @@ TEST(PathTools, DiagonalApproachPushesSquareWhenTheCrossingWouldJam)
   EXPECT_NEAR(d.y(), 0.0, 1e-9);
 }
 
+TEST(PathTools, AJammedPushDirectionIsNotTakenAgain)
+{
+  // A square box crossed diagonally, a little closer to +y; the box jammed when pushed +y (against
+  // something the costmap does not show). The next push goes square onto the other face within 90
+  // degrees (+x); with both jammed, no face is left and the crossing stays as it was.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.8, 3.2, 1.2, 2.0);
+  markLethal(&costs, b, 0.25);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  const Path path = { { 2.45, 0.55 }, { 3.55, 1.85 } };
+  Eigen::Vector2d d;
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.9, &d, 0.5, 0.05));
+  EXPECT_NEAR(d.y(), 1.0, 1e-9) << "control: +y is the best-aligned face";
+  const std::vector<Eigen::Vector2d> jammed_up = { Eigen::Vector2d(0.1, 0.995).normalized() };
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.9, &d, 0.5, 0.05, jammed_up));
+  EXPECT_NEAR(d.x(), 1.0, 1e-9);
+  EXPECT_NEAR(d.y(), 0.0, 1e-9);
+  const std::vector<Eigen::Vector2d> both = { Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 0.0) };
+  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.9, &d, 0.5, 0.05, both));
+  EXPECT_GT(d.dot(Eigen::Vector2d(1.1, 1.3).normalized()), 0.99);
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a

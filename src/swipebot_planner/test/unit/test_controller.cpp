@@ -244,3 +244,32 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST(JamMemory, AnObjectThatMovedThenStalledIsJammedNotTooHeavy)
+{
+  JamMemory jams(0.2, 2);
+  // Too heavy: it never moved (perception noise of a few centimetres).
+  jams.pushing(3, Eigen::Vector2d(2.0, 0.0));
+  jams.pushing(3, Eigen::Vector2d(2.03, 0.01));  // only the first position of a push counts
+  double moved = -1.0;
+  EXPECT_FALSE(jams.stalled(3, Eigen::Vector2d(2.05, 0.02), &moved));
+  EXPECT_NEAR(moved, 0.054, 0.001);
+  EXPECT_TRUE(jams.jammed(3).empty());
+  // Light but driven into a wall: moved 0.3 m along (0.8, -0.6), then stalled.
+  jams.pushing(4, Eigen::Vector2d(2.0, -0.8));
+  EXPECT_TRUE(jams.stalled(4, Eigen::Vector2d(2.24, -0.98), &moved));
+  EXPECT_NEAR(moved, 0.3, 1e-9);
+  ASSERT_EQ(jams.jammed(4).size(), 1u);
+  EXPECT_NEAR(jams.jammed(4)[0].x(), 0.8, 1e-9);
+  EXPECT_NEAR(jams.jammed(4)[0].y(), -0.6, 1e-9);
+  // A stall without a recorded push start (never seen pushing) is too heavy.
+  EXPECT_FALSE(jams.stalled(5, Eigen::Vector2d(0.0, 0.0)));
+  // Bounded: after max_jams jams the next stall is too heavy even though it moved.
+  jams.pushing(4, Eigen::Vector2d(2.24, -0.98));
+  EXPECT_TRUE(jams.stalled(4, Eigen::Vector2d(2.54, -0.98)));
+  jams.pushing(4, Eigen::Vector2d(2.54, -0.98));
+  EXPECT_FALSE(jams.stalled(4, Eigen::Vector2d(2.84, -0.98)));
+  EXPECT_EQ(jams.jammed(4).size(), 2u);
+  jams.reset();
+  EXPECT_TRUE(jams.jammed(4).empty());
+}
