@@ -30,6 +30,9 @@ push_jam_distance: 0.2          # m: a push that stalls (current or progress) af
                                 #   since the push began is a jam (driven into something unseen), not a too-heavy object:
                                 #   back off and push it another way (never within 45 degrees of a jammed direction)
 push_max_jams: 2                # jams per object before its next stall counts as too heavy after all
+push_redirect_distance: 1.0     # m: an object pushed this far in one push with the plan still through it is driven
+                                #   ahead, not out of the way: when another face within 90 degrees pushes clear,
+                                #   push it that way, like after a jam (0 = off; counts towards push_max_jams)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -44,9 +44,9 @@ std::string NodeParams::validate() const
   {
     return "push_run_up, push_snap_angle and push_sweep_distance must be >= 0, push_lateral_tolerance > 0";
   }
-  if (!(push_jam_distance > 0.0) || push_max_jams < 0)
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || !(push_redirect_distance >= 0.0))
   {
-    return "push_jam_distance must be > 0 and push_max_jams >= 0";
+    return "push_jam_distance must be > 0, push_max_jams and push_redirect_distance >= 0";
   }
   return "";
 }
@@ -89,6 +89,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_sweep_distance", n.push_sweep_distance);
   get("push_jam_distance", n.push_jam_distance);
   get("push_max_jams", n.push_max_jams);
+  get("push_redirect_distance", n.push_redirect_distance);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -567,6 +568,31 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   path_ = std::move(aligned);
 }
 
+void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead)
+{
+  // Pushed push_redirect_distance along `ahead` and the plan still goes through it: the push drives it ahead of
+  // the robot instead of out of the way. Push it another way if another face within 90 degrees of the plan
+  // pushes clear; otherwise carry on (the next check comes after as far again).
+  const MovableObject movable = fromMsg(object);
+  std::vector<Eigen::Vector2d> excluded = jams_.jammed(object.id);
+  excluded.push_back(ahead);
+  Eigen::Vector2d other;
+  const NodeParams& n = config_.node;
+  if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
+                     config_.grid.footprint_margin, excluded) ||
+      other.dot(ahead) > std::cos(M_PI / 4.0) ||
+      !sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin))
+  {
+    return;
+  }
+  jams_.addJam(object.id, ahead);
+  push_dirs_.erase(object.id);
+  lined_up_.erase(object.id);
+  force_replan_ = true;
+  ROS_INFO("planner: object %u pushed %.1f m and still on the plan, pushing it (%.2f, %.2f) instead", object.id,
+           n.push_redirect_distance, other.x(), other.y());
+}
+
 void PlannerRos::controlCallback(const ros::TimerEvent&)
 {
   const ros::Time now = ros::Time::now();
@@ -659,7 +685,13 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     if (const swipebot_msgs::SemanticObject* o = object_of(decision_.pushed_object))
     {
-      jams_.pushing(o->id, Eigen::Vector2d(o->centroid.x, o->centroid.y));
+      const Eigen::Vector2d centroid(o->centroid.x, o->centroid.y);
+      jams_.pushing(o->id, centroid);
+      Eigen::Vector2d ahead;
+      if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
+      {
+        redirectPush(*o, ahead);
+      }
     }
   }
   double moved = 0.0;
@@ -706,6 +738,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     lined_up_.clear();
     last_failure_ = decision_.reason;
     ROS_WARN("planner: backing off: %s", last_failure_.c_str());
+  }
+  if (decision_.mode != Mode::kPushing)
+  {
+    jams_.notPushing();
   }
 
   if (decision_.mode == Mode::kSucceeded)

@@ -288,6 +288,11 @@ void JamMemory::pushing(uint32_t id, const Eigen::Vector2d& centroid)
   start_.emplace(id, centroid);
 }
 
+void JamMemory::notPushing()
+{
+  start_.clear();
+}
+
 bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved)
 {
   const auto start = start_.find(id);
@@ -309,6 +314,28 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
   }
   jams.push_back(shift.normalized());
   return true;
+}
+
+bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
+{
+  const auto start = start_.find(id);
+  if (start == start_.end() || !(distance > 0.0) || static_cast<int>(jams_[id].size()) >= max_jams_)
+  {
+    return false;
+  }
+  const Eigen::Vector2d shift = centroid - start->second;
+  if (!(shift.norm() >= distance))
+  {
+    return false;
+  }
+  *direction = shift.normalized();
+  start->second = centroid;
+  return true;
+}
+
+void JamMemory::addJam(uint32_t id, const Eigen::Vector2d& direction)
+{
+  jams_[id].push_back(direction);
 }
 
 const std::vector<Eigen::Vector2d>& JamMemory::jammed(uint32_t id) const

@@ -58,6 +58,13 @@ def stop_run(proc: subprocess.Popen, grace: float = 30.0) -> int:
     return proc.wait()
 
 
+def stop_on_sigterm() -> None:
+    """SIGTERM stops evaluate cleanly, as Ctrl-C does (KeyboardInterrupt: the current run is stopped).
+    Not a copy of SIGINT's handler: a shell starts background jobs with SIGINT ignored, and copying
+    that made a backgrounded evaluate ignore SIGTERM as well."""
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
+
+
 def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
     run_dir = os.path.join(out_dir, "runs", run["name"])
     cmd = [
@@ -100,7 +107,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")
-    signal.signal(signal.SIGTERM, signal.getsignal(signal.SIGINT))  # SIGTERM stops cleanly, as Ctrl-C
+    stop_on_sigterm()
     from tqdm import tqdm
 
     os.makedirs(args.out, exist_ok=True)

@@ -95,3 +95,25 @@ def test_evaluate_stops_a_run_with_sigint_so_it_can_clean_up(tmp_path):
     )
     stubborn.stdout.readline()
     assert stop_run(stubborn, grace=0.5) != 0
+
+
+def test_sigterm_stops_evaluate_even_when_started_in_the_background():
+    # A shell starts background jobs (`evaluate ... &`, nohup) with SIGINT ignored; SIGTERM must still
+    # raise KeyboardInterrupt in evaluate (which stops the current run), not be ignored with it.
+    import subprocess
+
+    script = (
+        "import signal, os, time\n"
+        "signal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+        "from swipebot_bringup.batch import stop_on_sigterm\n"
+        "stop_on_sigterm()\n"
+        "try:\n"
+        "    os.kill(os.getpid(), signal.SIGTERM)\n"
+        "    time.sleep(10)\n"
+        "except KeyboardInterrupt:\n"
+        "    print('stopped', flush=True)\n"
+    )
+    t0 = time.time()
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
+    assert out.stdout.strip() == "stopped", out.stderr
+    assert time.time() - t0 < 8.0

@@ -13,14 +13,21 @@ double cross(const Point2& o, const Point2& a, const Point2& b)
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
-double segmentDistance(const Point2& a, const Point2& b, double x, double y)
+/// The point of segment ab closest to (x, y).
+Point2 closestPointOnSegment(const Point2& a, const Point2& b, double x, double y)
 {
   const double vx = b.x - a.x;
   const double vy = b.y - a.y;
   const double len2 = vx * vx + vy * vy;
   double t = len2 > 0.0 ? ((x - a.x) * vx + (y - a.y) * vy) / len2 : 0.0;
   t = std::min(1.0, std::max(0.0, t));
-  return std::hypot(a.x + t * vx - x, a.y + t * vy - y);
+  return Point2{ a.x + t * vx, a.y + t * vy };
+}
+
+double segmentDistance(const Point2& a, const Point2& b, double x, double y)
+{
+  const Point2 p = closestPointOnSegment(a, b, x, y);
+  return std::hypot(p.x - x, p.y - y);
 }
 }  // namespace
 
@@ -141,14 +148,7 @@ Point2 closestPointOnBoundary(const Polygon& poly, double x, double y)
   double best_d2 = 1e300;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i)
   {
-    const Point2& a = poly[i];
-    const Point2& b = poly[(i + 1) % n];
-    const double vx = b.x - a.x;
-    const double vy = b.y - a.y;
-    const double len2 = vx * vx + vy * vy;
-    double t = len2 > 0.0 ? ((x - a.x) * vx + (y - a.y) * vy) / len2 : 0.0;
-    t = std::min(1.0, std::max(0.0, t));
-    const Point2 p{ a.x + t * vx, a.y + t * vy };
+    const Point2 p = closestPointOnSegment(poly[i], poly[(i + 1) % n], x, y);
     const double d2 = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
     if (d2 < best_d2)
     {

@@ -53,6 +53,7 @@ struct NodeParams
   double push_sweep_distance = 0.5;       // m: a face whose push drives the object into an obstacle this soon loses
   double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
   int push_max_jams = 2;                  // jams per object (each pushes it another way next) before too heavy
+  double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   std::string validate() const;
 };
 
@@ -105,6 +106,9 @@ private:
    * already. Leaves path_ as it is when there is no such object or no way to line up.
    */
   void alignPush(const Eigen::Vector2d& robot);
+  /** The pushed object moved push_redirect_distance along ahead with the plan still through it: push it
+   *  another way when another face pushes clear (JamMemory::addJam), else carry on. */
+  void redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead);
   void finish(bool success, const std::string& text);
   void stopRobot();
   void publishCommand(const Velocity2D& cmd);

@@ -134,14 +134,24 @@ public:
   void configure(double jam_distance, int max_jams);
   /** Forget everything (new goal). */
   void reset();
-  /** While pushing object id: its centroid when this push began is kept (the first call since the last stall). */
+  /** While pushing object id: its centroid when this push began is kept (the first call since the push began). */
   void pushing(uint32_t id, const Eigen::Vector2d& centroid);
+  /** Not pushing (any more): the next push of any object begins afresh. */
+  void notPushing();
   /**
    * A push of id stalled with its centroid now at centroid: true when it is a jam (moved at least jam_distance
    * since the push began, fewer than max_jams so far), remembering the direction it moved; false when the
    * object is too heavy. Either way the next push starts afresh. moved (optional): m it moved.
    */
   bool stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved = nullptr);
+  /**
+   * While pushing id: true once its centroid has moved distance since this push began (or since the last true),
+   * with direction the unit direction it moved, and fewer than max_jams jams so far. The caller decides whether
+   * that is a push driving the object ahead instead of out of the way (addJam) or one to carry on with.
+   */
+  bool movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction);
+  /** Remember direction (unit) as a jammed push of id, like a stall after it moved. */
+  void addJam(uint32_t id, const Eigen::Vector2d& direction);
   /** Unit directions of the jams of id so far (empty when none). */
   const std::vector<Eigen::Vector2d>& jammed(uint32_t id) const;
 

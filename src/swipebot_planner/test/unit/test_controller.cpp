@@ -273,3 +273,28 @@ TEST(JamMemory, AnObjectThatMovedThenStalledIsJammedNotTooHeavy)
   jams.reset();
   EXPECT_TRUE(jams.jammed(4).empty());
 }
+
+TEST(JamMemory, AnObjectDrivenAheadAlongThePlanIsMovedFar)
+{
+  JamMemory jams(0.2, 2);
+  Eigen::Vector2d ahead;
+  jams.pushing(7, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_FALSE(jams.movedFar(7, Eigen::Vector2d(2.9, 0.0), 1.0, &ahead)) << "0.9 m: keep pushing";
+  ASSERT_TRUE(jams.movedFar(7, Eigen::Vector2d(3.0, 0.05), 1.0, &ahead));
+  EXPECT_GT(ahead.x(), 0.99);
+  EXPECT_TRUE(jams.jammed(7).empty()) << "the caller decides";
+  EXPECT_FALSE(jams.movedFar(7, Eigen::Vector2d(3.5, 0.05), 1.0, &ahead)) << "measured afresh from 3.0";
+  EXPECT_TRUE(jams.movedFar(7, Eigen::Vector2d(4.0, 0.05), 1.0, &ahead));
+  jams.addJam(7, ahead);
+  ASSERT_EQ(jams.jammed(7).size(), 1u);
+  // A push that ended (free path) and a later one: measured from the later start.
+  jams.notPushing();
+  jams.pushing(7, Eigen::Vector2d(4.0, 0.05));
+  double moved = -1.0;
+  EXPECT_FALSE(jams.stalled(7, Eigen::Vector2d(4.05, 0.05), &moved));
+  EXPECT_NEAR(moved, 0.05, 1e-9);
+  jams.pushing(7, Eigen::Vector2d(4.0, 0.05));
+  EXPECT_FALSE(jams.movedFar(7, Eigen::Vector2d(9.0, 0.0), 0.0, &ahead)) << "0 = off";
+  jams.addJam(7, ahead);
+  EXPECT_FALSE(jams.movedFar(7, Eigen::Vector2d(9.0, 0.0), 1.0, &ahead)) << "max_jams used up";
+}
