@@ -507,13 +507,19 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   return true;
 }
 
+const swipebot_msgs::SemanticObject* PlannerRos::findObject(uint32_t id) const
+{
+  const auto it = std::find_if(objects_.begin(), objects_.end(),
+                               [id](const swipebot_msgs::SemanticObject& o) { return id != 0 && o.id == id; });
+  return it == objects_.end() ? nullptr : &*it;
+}
+
 void PlannerRos::alignPush(const Eigen::Vector2d& robot)
 {
   const double radius = config_.grid.robot_radius;
   const uint32_t id = nextPushTarget(grid_, path_, radius).object_id;
-  const auto object = std::find_if(objects_.begin(), objects_.end(),
-                                   [id](const swipebot_msgs::SemanticObject& o) { return id != 0 && o.id == id; });
-  if (object == objects_.end())
+  const swipebot_msgs::SemanticObject* object = findObject(id);
+  if (!object)
   {
     return;
   }
@@ -675,15 +681,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   obs.current_limit = currents_.limit;
   decision_ = supervisor_.update(obs);
 
-  const auto object_of = [this](uint32_t id)
-  {
-    const auto it = std::find_if(objects_.begin(), objects_.end(),
-                                 [id](const swipebot_msgs::SemanticObject& o) { return id != 0 && o.id == id; });
-    return it == objects_.end() ? nullptr : &*it;
-  };
   if (decision_.mode == Mode::kPushing)
   {
-    if (const swipebot_msgs::SemanticObject* o = object_of(decision_.pushed_object))
+    if (const swipebot_msgs::SemanticObject* o = findObject(decision_.pushed_object))
     {
       const Eigen::Vector2d centroid(o->centroid.x, o->centroid.y);
       jams_.pushing(o->id, centroid);
@@ -696,7 +696,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =
-      decision_.report_too_heavy ? object_of(decision_.heavy_object) : nullptr;
+      decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     // It moved, then stalled: jammed against something it was pushed into, not too heavy. Back off and push
@@ -719,12 +719,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     feedback.state = swipebot_msgs::SemanticObject::STATE_TOO_HEAVY;
     feedback.reason = decision_.reason;
     feedback_pub_.publish(feedback);
-    for (const auto& o : objects_)
+    if (stalled)
     {
-      if (o.id == decision_.heavy_object)
-      {
-        heavy_[o.id] = fromMsg(o);
-      }
+      heavy_[stalled->id] = fromMsg(*stalled);
     }
     grid_dirty_ = true;
     path_.clear();

@@ -307,19 +307,18 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
     return false;
   }
   start_.erase(start);
-  std::vector<Eigen::Vector2d>& jams = jams_[id];
-  if (!(shift.norm() >= jam_distance_) || static_cast<int>(jams.size()) >= max_jams_)
+  if (!(shift.norm() >= jam_distance_) || static_cast<int>(jammed(id).size()) >= max_jams_)
   {
     return false;
   }
-  jams.push_back(shift.normalized());
+  addJam(id, shift.normalized());
   return true;
 }
 
 bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
 {
   const auto start = start_.find(id);
-  if (start == start_.end() || !(distance > 0.0) || static_cast<int>(jams_[id].size()) >= max_jams_)
+  if (start == start_.end() || !(distance > 0.0) || static_cast<int>(jammed(id).size()) >= max_jams_)
   {
     return false;
   }

@@ -330,6 +330,30 @@ Cluster rectCluster(double x0, double y0, double x1, double y1, std::uint8_t cla
   c.num_voxels = static_cast<std::size_t>(c.area_m2 / (0.04 * 0.04));
   return c;
 }
+
+/// The tracker alone on a 10 m x 10 m grid, fed hand-made clusters.
+struct TrackerOnly
+{
+  TrackerOnly()
+  {
+    tracker.configure(TrackerParams(), classes);
+    lc.resizeMap(200, 200, 0.05, -5.0, -5.0);
+  }
+  void update(const std::vector<Cluster>& clusters)
+  {
+    stamp += 0.1;
+    tracker.update(clusters, stamp, lc.master(), lc.world());
+  }
+  std::vector<TrackedObject>& objects()
+  {
+    return lc.world().objects;
+  }
+
+  const swipebot_msgs::SemanticClasses classes = test::classes();
+  ObjectTracker tracker;
+  LayeredCostmap lc;
+  double stamp = 0.0;
+};
 }  // namespace
 
 TEST(Tracker, ABoxSeenInTwoPiecesStaysOneObject)
@@ -337,44 +361,34 @@ TEST(Tracker, ABoxSeenInTwoPiecesStaysOneObject)
   // Close up, the camera sees a box in pieces (one face, a corner beyond an occluding edge). A
   // second cluster of the same class inside the box's tracked hull is part of it, not a new object
   // the planner would try to push on its own.
-  const auto classes = test::classes();
-  ObjectTracker tracker;
-  tracker.configure(TrackerParams(), classes);
-  LayeredCostmap lc;
-  lc.resizeMap(200, 200, 0.05, -5.0, -5.0);
-  tracker.update({ rectCluster(2.2, -1.2, 2.8, -0.4) }, 0.1, lc.master(), lc.world());
-  ASSERT_EQ(lc.world().objects.size(), 1u);
-  const std::uint32_t id = lc.world().objects[0].id;
-  tracker.update({ rectCluster(2.2, -1.2, 2.8, -0.75), rectCluster(2.45, -0.65, 2.75, -0.42) }, 0.2, lc.master(),
-                 lc.world());
-  ASSERT_EQ(lc.world().objects.size(), 1u);
-  EXPECT_EQ(lc.world().objects[0].id, id);
-  EXPECT_NEAR(lc.world().objects[0].area_m2, 0.48, 0.02);
+  TrackerOnly t;
+  t.update({ rectCluster(2.2, -1.2, 2.8, -0.4) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  const std::uint32_t id = t.objects()[0].id;
+  t.update({ rectCluster(2.2, -1.2, 2.8, -0.75), rectCluster(2.45, -0.65, 2.75, -0.42) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].id, id);
+  EXPECT_NEAR(t.objects()[0].area_m2, 0.48, 0.02);
   // A box of the same class beside it (its centroid outside the tracked hull) is its own object.
-  tracker.update({ rectCluster(2.2, -1.2, 2.8, -0.4), rectCluster(2.3, -0.3, 2.7, 0.3) }, 0.3, lc.master(), lc.world());
-  EXPECT_EQ(lc.world().objects.size(), 2u);
+  t.update({ rectCluster(2.2, -1.2, 2.8, -0.4), rectCluster(2.3, -0.3, 2.7, 0.3) });
+  EXPECT_EQ(t.objects().size(), 2u);
 }
 
 TEST(Tracker, TwoTracksOfOneObjectMerge)
 {
   // A track born from a partial view (its centroid inside another same-class object's hull) joins
   // the older track; too-heavy feedback on either survives the merge.
-  const auto classes = test::classes();
-  ObjectTracker tracker;
-  tracker.configure(TrackerParams(), classes);
-  LayeredCostmap lc;
-  lc.resizeMap(200, 200, 0.05, -5.0, -5.0);
-  tracker.update({ rectCluster(2.45, -0.65, 2.75, -0.42) }, 0.1, lc.master(), lc.world());
-  tracker.update({ rectCluster(2.45, -0.65, 2.75, -0.42), rectCluster(2.2, -1.2, 2.8, -0.7) }, 0.2, lc.master(),
-                 lc.world());
-  ASSERT_EQ(lc.world().objects.size(), 2u) << "apart so far: neither centroid inside the other";
-  const std::uint32_t older = lc.world().objects[0].id;
+  TrackerOnly t;
+  t.update({ rectCluster(2.45, -0.65, 2.75, -0.42) });
+  t.update({ rectCluster(2.45, -0.65, 2.75, -0.42), rectCluster(2.2, -1.2, 2.8, -0.7) });
+  ASSERT_EQ(t.objects().size(), 2u) << "apart so far: neither centroid inside the other";
+  const std::uint32_t older = t.objects()[0].id;
   std::string message;
-  ASSERT_TRUE(tracker.setState(lc.world(), lc.world().objects[1].id, kStateTooHeavy, message)) << message;
+  ASSERT_TRUE(t.tracker.setState(t.lc.world(), t.objects()[1].id, kStateTooHeavy, message)) << message;
   // The whole box comes into view: one cluster over both tracks.
-  tracker.update({ rectCluster(2.2, -1.2, 2.8, -0.4) }, 0.3, lc.master(), lc.world());
-  ASSERT_EQ(lc.world().objects.size(), 1u);
-  EXPECT_EQ(lc.world().objects[0].id, older);
-  EXPECT_EQ(lc.world().objects[0].state, kStateTooHeavy);
-  EXPECT_NEAR(lc.world().objects[0].area_m2, 0.48, 0.02);
+  t.update({ rectCluster(2.2, -1.2, 2.8, -0.4) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].id, older);
+  EXPECT_EQ(t.objects()[0].state, kStateTooHeavy);
+  EXPECT_NEAR(t.objects()[0].area_m2, 0.48, 0.02);
 }

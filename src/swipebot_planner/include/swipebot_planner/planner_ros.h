@@ -105,6 +105,8 @@ private:
    * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line
    * already. Leaves path_ as it is when there is no such object or no way to line up.
    */
+  /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
+  const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
   void alignPush(const Eigen::Vector2d& robot);
   /** The pushed object moved push_redirect_distance along ahead with the plan still through it: push it
    *  another way when another face pushes clear (JamMemory::addJam), else carry on. */
