@@ -31,7 +31,13 @@ from sensor_msgs.msg import CameraInfo, Image  # noqa: E402
 
 from swipebot_msgs.semantic_classes import load_semantic_classes  # noqa: E402
 from swipebot_segmentation.inference import Segmenter  # noqa: E402
-from swipebot_segmentation.models import ARCHITECTURES, IMAGENET_MEAN, IMAGENET_STD, build_model  # noqa: E402
+from swipebot_segmentation.models import (  # noqa: E402
+    ARCHITECTURES,
+    DEFAULT_ARCH,
+    INPUTS,
+    build_model,
+    input_normalisation,
+)
 from swipebot_segmentation.pipeline import FramePipeline  # noqa: E402
 from swipebot_segmentation.projection import BackProjector  # noqa: E402
 from swipebot_segmentation.ros_conversions import (  # noqa: E402
@@ -117,18 +123,23 @@ def main(argv=None):
     oracle = FramePipeline(classes, None, projector)
     o_med, o_mean = measure(oracle, (color, depth, info, gt), 50)
     print("%-30s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  [peer]" % ("oracle", 1e3 * o_med, 1e3 * o_mean, 1 / o_med))
-    for arch in args.archs.split(","):
-        model = build_model(arch, classes.num_classes).eval()
-        seg = Segmenter(model, IMAGENET_MEAN, IMAGENET_STD, tuple(args.input_size), optimize=not args.no_optimize)
+    archs = args.archs.split(",")
+    # The default network also with colour + depth input (the depth channel is made per frame).
+    runs = [(arch, "rgb") for arch in archs] + [(a, "rgbd") for a in archs if a == DEFAULT_ARCH]
+    for arch, inputs in runs:
+        model = build_model(arch, classes.num_classes, in_channels=INPUTS[inputs]).eval()
+        mean_std = input_normalisation(inputs)
+        seg = Segmenter(model, *mean_std, tuple(args.input_size), optimize=not args.no_optimize)
         pipeline = FramePipeline(classes, seg, projector)
         frames = args.slow_frames if "resnet" in arch else args.frames
         med, mean = measure(pipeline, (color, depth, info), frames, warmup=1)
         goal = ""
-        if arch == "lraspp_mobilenet_v3_large":
+        if arch == DEFAULT_ARCH:
             goal = "  goal <= 50 ms: %s" % ("met" if med <= 0.050 else "NOT met")
+        name = arch + (" RGB-D" if inputs == "rgbd" else "")
         print(
             "%-30s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  ratio to oracle %6.1fx%s"
-            % (arch, 1e3 * med, 1e3 * mean, 1 / med, med / o_med, goal)
+            % (name, 1e3 * med, 1e3 * mean, 1 / med, med / o_med, goal)
         )
     return 0
 

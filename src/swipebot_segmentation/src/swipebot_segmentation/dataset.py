@@ -23,6 +23,8 @@ import cv2
 import numpy as np
 import torch
 
+from .models import depth_channel
+
 FORMAT = "swipebot_segmentation/dataset/1"
 
 
@@ -117,18 +119,34 @@ def class_cardinality(roots: list[str], split: str, num_classes: int) -> np.ndar
 
 
 class SegmentationFolder(torch.utils.data.Dataset):
-    """One split of one dataset folder; items are ``transforms(image uint8 (3,H,W), mask (H,W))``."""
+    """One split of one dataset folder; items are ``transforms(image uint8 (3,H,W), mask (H,W))``.
 
-    def __init__(self, root: str, split: str, transforms=None):
+    ``depth``: the image gets the depth channel (``models.depth_channel``) as a fourth channel. A
+    composite's depth is no scene's (the background's, 0 under the pasted cut-outs), so composites
+    get an all-zero depth channel: "no depth", which teaches an ``rgbd`` network to fall back on
+    colour where the camera has no return.
+    """
+
+    def __init__(self, root: str, split: str, transforms=None, depth: bool = False):
         self.root = root
         self.ids = read_split(root, split)
         self.transforms = transforms
+        self.depth = bool(depth)
+        self.scene_depth = self.depth and read_manifest(root).get("generator") != "composite"
 
     def __len__(self):
         return len(self.ids)
 
     def __getitem__(self, i):
-        rgb, labels = read_sample(self.root, self.ids[i])
+        if self.scene_depth:
+            rgb, labels, depth_m = read_sample(self.root, self.ids[i], depth=True)
+            if depth_m is None:
+                raise DatasetError("%s: sample %s has no depth image" % (self.root, self.ids[i]))
+            rgb = np.dstack([rgb, depth_channel(depth_m)])
+        else:
+            rgb, labels = read_sample(self.root, self.ids[i])
+            if self.depth:
+                rgb = np.dstack([rgb, np.zeros(labels.shape, np.uint8)])
         image = torch.from_numpy(rgb).permute(2, 0, 1).contiguous()
         mask = torch.from_numpy(labels.astype(np.int64))
         if self.transforms is not None:

@@ -50,13 +50,14 @@ def get_args_parser(add_help=True):
 
 @torch.inference_mode()
 def evaluate_model(segmenter: Segmenter, samples, num_classes: int, progress=True):
-    """``samples``: iterable of (rgb, labels). Returns (ConfusionMatrix, ClassCrossEntropy, seconds/image)."""
+    """``samples``: iterable of (rgb, labels) or (rgb, labels, depth). Returns (ConfusionMatrix,
+    ClassCrossEntropy, seconds/image)."""
     confmat = ConfusionMatrix(num_classes)
     ce = ClassCrossEntropy(num_classes)
     n, seconds = 0, 0.0
-    for rgb, labels in tqdm(samples, desc="evaluate", disable=not progress):
+    for rgb, labels, *depth in tqdm(samples, desc="evaluate", disable=not progress):
         t0 = time.perf_counter()
-        logits = segmenter.logits(rgb)
+        logits = segmenter.logits(rgb, depth[0] if depth else None)
         pred, _conf = segmenter.labels_from_logits(logits, rgb.shape[:2])
         seconds += time.perf_counter() - t0
         n += 1
@@ -122,7 +123,7 @@ def main(argv=None):
     classes = load_semantic_classes(args.semantic_classes)
     class_names = class_names_by_id(classes)
     segmenter = Segmenter.from_file(args.model, class_names, args.device, args.input_size, not args.no_optimize)
-    arch = segmenter.meta["arch"]
+    arch = segmenter.meta["arch"] + (" RGB-D" if segmenter.uses_depth else "")
 
     def samples():
         for root in args.data:
@@ -130,7 +131,7 @@ def main(argv=None):
             if args.max_images:
                 ids = ids[: args.max_images]
             for sid in ids:
-                yield read_sample(root, sid)
+                yield read_sample(root, sid, depth=segmenter.uses_depth)
 
     count = sum(min(len(read_split(r, args.split)), args.max_images or 10**9) for r in args.data)
     if count == 0:
@@ -154,7 +155,8 @@ def main(argv=None):
     result = {
         "command": command,
         "model": os.path.abspath(args.model),
-        "arch": arch,
+        "arch": segmenter.meta["arch"],
+        "inputs": segmenter.meta.get("inputs", "rgb"),
         "data": [os.path.abspath(d) for d in args.data],
         "split": args.split,
         "images": count,

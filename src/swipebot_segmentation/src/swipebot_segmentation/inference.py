@@ -1,4 +1,5 @@
-"""Inference: RGB image -> class labels + confidence at the image's size (ROS-free).
+"""Inference: RGB image (+ aligned depth for ``rgbd`` models) -> class labels + confidence at the
+image's size (ROS-free).
 
 This is the one path from a colour image to labels: the node, the ``evaluate`` CLI and the
 latency benchmark all call :meth:`Segmenter.predict`, so the figures measure what the robot runs.
@@ -12,7 +13,7 @@ import cv2
 import numpy as np
 import torch
 
-from .models import load_model_file
+from .models import INPUTS, depth_channel, load_model_file
 
 
 class InputError(ValueError):
@@ -36,12 +37,16 @@ class Segmenter:
         self.model = model.to(self.device).eval()
         self.input_size = (int(input_size[0]), int(input_size[1]))
         self.meta = dict(meta or {})
+        self.channels = len(mean)
+        if self.channels not in INPUTS.values() or len(std) != self.channels:
+            raise ValueError("mean/std must have 3 (rgb) or 4 (rgbd) values, got %d/%d" % (len(mean), len(std)))
+        self.uses_depth = self.channels == INPUTS["rgbd"]
         self._forward = self.model
         if optimize:
             self._forward = self._optimized()
         # Normalisation folded into one multiply-add on uint8 input: (x / 255 - mean) / std.
-        mean_t = torch.tensor(mean, dtype=torch.float32, device=self.device).view(1, 3, 1, 1)
-        std_t = torch.tensor(std, dtype=torch.float32, device=self.device).view(1, 3, 1, 1)
+        mean_t = torch.tensor(mean, dtype=torch.float32, device=self.device).view(1, -1, 1, 1)
+        std_t = torch.tensor(std, dtype=torch.float32, device=self.device).view(1, -1, 1, 1)
         self._scale = 1.0 / (255.0 * std_t)
         self._shift = -mean_t / std_t
 
@@ -49,7 +54,7 @@ class Segmenter:
         """The network traced at the input size, frozen and optimised for inference (batch-norm
         folded into the convolutions, fused ops): about a third faster on CPU, same outputs."""
         w, h = self.input_size
-        example = torch.zeros(1, 3, h, w, device=self.device)
+        example = torch.zeros(1, self.channels, h, w, device=self.device)
         with torch.inference_mode(), warnings.catch_warnings():
             warnings.simplefilter("ignore")
             traced = torch.jit.trace(self.model, example, strict=False)
@@ -63,14 +68,25 @@ class Segmenter:
         return cls(model, meta["mean"], meta["std"], size, device, meta, optimize)
 
     @torch.inference_mode()
-    def logits(self, rgb: np.ndarray) -> torch.Tensor:
-        """The network's (1, C, h, w) logits at the input size for an HxWx3 uint8 RGB image."""
+    def logits(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> torch.Tensor:
+        """The network's (1, C, h, w) logits at the input size for an HxWx3 uint8 RGB image.
+
+        ``depth`` (uint16 mm or float m, aligned to ``rgb``, same size) is required by an ``rgbd``
+        model and ignored by an ``rgb`` one.
+        """
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise InputError("expected an HxWx3 uint8 RGB image, got shape %s dtype %s" % (rgb.shape, rgb.dtype))
         w, h = self.input_size
-        if rgb.shape[:2] != (h, w):
-            rgb = cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
-        x = torch.from_numpy(np.ascontiguousarray(rgb)).to(self.device).permute(2, 0, 1).unsqueeze(0).float()
+        image = rgb if rgb.shape[:2] == (h, w) else cv2.resize(rgb, (w, h), interpolation=cv2.INTER_AREA)
+        if self.uses_depth:
+            if depth is None:
+                raise InputError("this model takes colour and depth (inputs rgbd): no depth image given")
+            if depth.shape != rgb.shape[:2]:
+                raise InputError("depth %s and colour %s differ in size" % (depth.shape, rgb.shape[:2]))
+            if depth.shape != (h, w):  # nearest: never blends a surface with no return or with another surface
+                depth = cv2.resize(depth, (w, h), interpolation=cv2.INTER_NEAREST)
+            image = np.dstack([image, depth_channel(depth)])
+        x = torch.from_numpy(np.ascontiguousarray(image)).to(self.device).permute(2, 0, 1).unsqueeze(0).float()
         return self._forward(x * self._scale + self._shift)["out"]
 
     @staticmethod
@@ -85,13 +101,13 @@ class Segmenter:
             conf = cv2.resize(conf, (w, h), interpolation=cv2.INTER_NEAREST)
         return labels, conf
 
-    def predict(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def predict(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Labels (uint8 class ids) and confidence (float32 softmax probability) at ``rgb``'s size.
 
         The network runs at ``input_size``; its outputs are resized back with nearest neighbour
-        (labels stay class ids).
+        (labels stay class ids). ``depth``: see :meth:`logits`.
         """
-        return self.labels_from_logits(self.logits(rgb), rgb.shape[:2])
+        return self.labels_from_logits(self.logits(rgb, depth), rgb.shape[:2])
 
 
 def palette_array(classes) -> np.ndarray:

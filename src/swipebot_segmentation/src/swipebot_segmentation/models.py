@@ -13,7 +13,9 @@ Model file (``torch.save`` of a plain dict, loadable with ``torch.load(weights_o
 ``num_classes``    network outputs; must equal ``SemanticClasses.num_classes`` of the node
 ``class_names``    names by id (``""`` for unused ids)
 ``input_size``     ``[width, height]`` the model was trained at (the node's default input size)
-``mean``, ``std``  per-channel RGB normalisation of images scaled to [0, 1]
+``mean``, ``std``  per-channel normalisation of the input scaled to [0, 1] (3 values; 4 for ``rgbd``)
+``inputs``         ``"rgb"`` (the paper's colour input; files without the key) or ``"rgbd"``: colour plus
+                   the aligned depth as a fourth channel (:func:`depth_channel`)
 ``state_dict``     the network's weights (no auxiliary head)
 ``info``           free-form dict of strings / numbers (training command, epochs, metrics)
 =================  ==========================================================================
@@ -23,12 +25,22 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
 import torch
 from torchvision.models import segmentation as tvseg
+
+from .projection import depth_to_metres
 
 FORMAT = "swipebot_segmentation/1"
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
+INPUTS = {"rgb": 3, "rgbd": 4}
+"""Input kinds and their channel counts."""
+DEPTH_MEAN, DEPTH_STD = 0.37, 0.25
+"""Normalisation of the depth channel (:func:`depth_channel` / 255): its mean and spread over the
+generated scene renders (seg_scenes_train, every 8th image)."""
+MAX_INVERSE_DEPTH = 4.0
+"""1/m: nearer than 0.25 m the depth channel saturates."""
 
 ARCHITECTURES = {
     "lraspp_mobilenet_v3_large": tvseg.lraspp_mobilenet_v3_large,
@@ -46,10 +58,38 @@ class ModelFileError(RuntimeError):
     """A model file cannot be used; the message names the file and the reason."""
 
 
-def build_model(arch: str, num_classes: int, aux_loss: bool = False) -> torch.nn.Module:
+def depth_channel(depth: np.ndarray) -> np.ndarray:
+    """The depth input channel of an ``rgbd`` network: inverse depth as uint8 (HxW), 255 at 0.25 m and
+    nearer, 64 at 1 m, 0 for no return (0, NaN, inf), so that the paired image transforms treat it as
+    a fourth image channel. ``depth``: uint16 millimetres or float metres."""
+    z = depth_to_metres(depth)
+    inv = np.divide(1.0, z, out=np.zeros_like(z), where=z > 0.0)
+    return (np.minimum(inv, MAX_INVERSE_DEPTH) * (255.0 / MAX_INVERSE_DEPTH) + 0.5).astype(np.uint8)
+
+
+def input_normalisation(inputs: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """``(mean, std)`` per input channel: ImageNet's for colour, :data:`DEPTH_MEAN` / ``STD`` for depth."""
+    if inputs not in INPUTS:
+        raise ValueError("unknown inputs %r (known: %s)" % (inputs, ", ".join(INPUTS)))
+    if inputs == "rgbd":
+        return IMAGENET_MEAN + (DEPTH_MEAN,), IMAGENET_STD + (DEPTH_STD,)
+    return IMAGENET_MEAN, IMAGENET_STD
+
+
+def _stem(model: torch.nn.Module) -> tuple[torch.nn.Module, str, torch.nn.Conv2d]:
+    """The first convolution (the one that sees the input) with its parent module and attribute name."""
+    for parent in model.modules():
+        for name, child in parent.named_children():
+            if isinstance(child, torch.nn.Conv2d):
+                return parent, name, child
+    raise ValueError("the network has no convolution")
+
+
+def build_model(arch: str, num_classes: int, aux_loss: bool = False, in_channels: int = 3) -> torch.nn.Module:
     """A randomly initialised torchvision segmentation network with ``num_classes`` outputs.
 
-    ``aux_loss`` adds the FCN auxiliary head (not available for LR-ASPP).
+    ``aux_loss`` adds the FCN auxiliary head (not available for LR-ASPP); ``in_channels`` 4 widens the
+    first convolution for colour plus depth.
     """
     if arch not in ARCHITECTURES:
         raise ValueError("unknown architecture %r (known: %s)" % (arch, ", ".join(ARCHITECTURES)))
@@ -61,7 +101,23 @@ def build_model(arch: str, num_classes: int, aux_loss: bool = False) -> torch.nn
             raise ValueError("%s has no auxiliary head" % arch)
     else:
         kwargs["aux_loss"] = bool(aux_loss)
-    return ARCHITECTURES[arch](**kwargs)
+    model = ARCHITECTURES[arch](**kwargs)
+    if in_channels != 3:
+        if in_channels < 1:
+            raise ValueError("in_channels must be >= 1, got %r" % in_channels)
+        parent, name, conv = _stem(model)
+        wide = torch.nn.Conv2d(
+            in_channels,
+            conv.out_channels,
+            conv.kernel_size,
+            conv.stride,
+            conv.padding,
+            conv.dilation,
+            conv.groups,
+            conv.bias is not None,
+        )
+        setattr(parent, name, wide)
+    return model
 
 
 def init_from_checkpoint(model: torch.nn.Module, path: str) -> tuple[int, int]:
@@ -69,7 +125,10 @@ def init_from_checkpoint(model: torch.nn.Module, path: str) -> tuple[int, int]:
 
     Accepts a plain state_dict, one of our model files (``state_dict`` key), or a training
     checkpoint (``model`` key). A backbone-only file (keys without ``backbone.``) is matched under
-    ``backbone.``. Returns ``(copied, total)`` tensor counts; raises ``ModelFileError`` when
+    ``backbone.``. A convolution of the file with fewer input channels than the network's (a colour
+    network into an ``rgbd`` one) fills the first channels and zeroes the rest, so that the widened
+    network starts out computing exactly what the file's did, whatever the extra channels hold.
+    Returns ``(copied, total)`` tensor counts; raises ``ModelFileError`` when
     nothing matches (the wrong file).
     """
     data = _torch_load(path)
@@ -83,13 +142,31 @@ def init_from_checkpoint(model: torch.nn.Module, path: str) -> tuple[int, int]:
     copied = {}
     for key, value in data.items():
         for name in (key, "backbone." + key, key.replace("module.", "", 1)):
-            if name in own and isinstance(value, torch.Tensor) and own[name].shape == value.shape:
+            if name not in own or not isinstance(value, torch.Tensor):
+                continue
+            if own[name].shape == value.shape:
                 copied[name] = value
+                break
+            if _widens(own[name], value):
+                wide = torch.zeros_like(own[name])
+                wide[:, : value.shape[1]] = value
+                copied[name] = wide
                 break
     if not copied:
         raise ModelFileError("%s: no tensor matches the network (%d tensors in file)" % (path, len(data)))
     model.load_state_dict(copied, strict=False)
     return len(copied), len(own)
+
+
+def _widens(own: torch.Tensor, value: torch.Tensor) -> bool:
+    """True when ``value`` is a convolution kernel like ``own`` with fewer input channels."""
+    return (
+        own.dim() == 4
+        and value.dim() == 4
+        and own.shape[0] == value.shape[0]
+        and own.shape[2:] == value.shape[2:]
+        and value.shape[1] < own.shape[1]
+    )
 
 
 def _torch_load(path: str):
@@ -110,8 +187,11 @@ def save_model_file(
     mean=IMAGENET_MEAN,
     std=IMAGENET_STD,
     info: dict | None = None,
+    inputs: str = "rgb",
 ) -> None:
     """Write a model file (weights without the auxiliary head, as float32)."""
+    if len(mean) != INPUTS[inputs] or len(std) != INPUTS[inputs]:
+        raise ValueError("%s inputs need %d mean/std values, got %d/%d" % (inputs, INPUTS[inputs], len(mean), len(std)))
     model = getattr(model, "module", model)  # unwrap DistributedDataParallel
     state = {k: v.detach().cpu().float() for k, v in model.state_dict().items() if not k.startswith("aux_classifier")}
     data = {
@@ -122,6 +202,7 @@ def save_model_file(
         "input_size": [int(input_size[0]), int(input_size[1])],
         "mean": [float(m) for m in mean],
         "std": [float(s) for s in std],
+        "inputs": inputs,
         "state_dict": state,
         "info": dict(info or {}),
     }
@@ -159,13 +240,19 @@ def load_model_file(path: str, class_names: list[str] | None = None) -> tuple[to
                 "%s: the model's classes %s differ from semantic_classes.yaml's %s"
                 % (path, list(data["class_names"]), list(class_names))
             )
-    model = build_model(data["arch"], num_classes)
+    inputs = data.get("inputs", "rgb")
+    if inputs not in INPUTS:
+        raise ModelFileError("%s: unknown inputs %r (known: %s)" % (path, inputs, ", ".join(INPUTS)))
+    if len(data["mean"]) != INPUTS[inputs] or len(data["std"]) != INPUTS[inputs]:
+        raise ModelFileError("%s: %s inputs need %d mean/std values" % (path, inputs, INPUTS[inputs]))
+    model = build_model(data["arch"], num_classes, in_channels=INPUTS[inputs])
     try:
         model.load_state_dict(data["state_dict"], strict=True)
     except RuntimeError as exc:
         raise ModelFileError("%s: weights do not fit %s: %s" % (path, data["arch"], str(exc)[:500])) from exc
     model.eval()
     meta = {k: v for k, v in data.items() if k != "state_dict"}
+    meta["inputs"] = inputs
     return model, meta
 
 

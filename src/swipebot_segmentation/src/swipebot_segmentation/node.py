@@ -79,8 +79,9 @@ class SegmentationNode:
             except ModelFileError as exc:
                 raise StartupError("cannot use the model: %s" % exc) from exc
             rospy.loginfo(
-                "segmentation_node: %s %s, input %dx%d on %s",
+                "segmentation_node: %s (%s) %s, input %dx%d on %s",
                 segmenter.meta["arch"],
+                segmenter.meta.get("inputs", "rgb"),
                 p.resolved_model_path(),
                 segmenter.input_size[0],
                 segmenter.input_size[1],

@@ -55,7 +55,7 @@ class FramePipeline:
         if gt_labels is None:
             if self.segmenter is None:
                 raise InputError("no ground-truth labels in oracle mode")
-            labels, confidence = self.segmenter.predict(rgb)
+            labels, confidence = self.segmenter.predict(rgb, depth)
         else:
             if gt_labels.shape != depth.shape:
                 raise InputError(

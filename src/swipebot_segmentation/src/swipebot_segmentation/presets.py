@@ -9,7 +9,9 @@ from .models import IMAGENET_MEAN, IMAGENET_STD
 class SegmentationPresetTrain:
     """Resize to the input size, then the paper's augmentation: random rotation, translation and
     scaling (joint, nearest for masks, 255 outside), horizontal flip, random intensity shift;
-    optionally a random crop (``crop_size`` = (w, h), at the input scale) for cheaper steps."""
+    optionally a random crop (``crop_size`` = (w, h), at the input scale) for cheaper steps. With a
+    depth channel (4 mean/std values) the geometry moves it with the colour, the intensity shift
+    leaves it, and ``depth_drop`` of the images lose it."""
 
     def __init__(
         self,
@@ -22,6 +24,7 @@ class SegmentationPresetTrain:
         scale=(0.75, 1.25),
         intensity=0.2,
         crop_size=None,
+        depth_drop=0.1,
     ):
         steps = [
             T.Resize(input_size),
@@ -32,6 +35,7 @@ class SegmentationPresetTrain:
             steps.append(T.RandomCrop(crop_size))
         steps += [
             T.RandomIntensity(brightness=intensity, contrast=1.5 * intensity, saturation=1.5 * intensity),
+            T.RandomDepthDrop(depth_drop),
             T.Normalize(mean, std),
         ]
         self.transforms = T.Compose(steps)

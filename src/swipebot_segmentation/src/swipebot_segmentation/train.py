@@ -28,7 +28,16 @@ from tqdm import tqdm
 
 from .dataset import SegmentationFolder, class_cardinality
 from .metrics import ClassCrossEntropy, ConfusionMatrix, class_weights
-from .models import ARCHITECTURES, DEFAULT_ARCH, build_model, class_names_by_id, init_from_checkpoint, save_model_file
+from .models import (
+    ARCHITECTURES,
+    DEFAULT_ARCH,
+    INPUTS,
+    build_model,
+    class_names_by_id,
+    init_from_checkpoint,
+    input_normalisation,
+    save_model_file,
+)
 from .presets import SegmentationPresetEval, SegmentationPresetTrain
 from .transforms import IGNORE
 
@@ -38,6 +47,12 @@ def get_args_parser(add_help=True):
     p.add_argument("--data", action="append", required=True, help="dataset folder (repeatable; splits train/val)")
     p.add_argument("--arch", default=DEFAULT_ARCH, choices=sorted(ARCHITECTURES))
     p.add_argument("--semantic-classes", default=None, help="semantic_classes.yaml (default: swipebot_msgs')")
+    p.add_argument(
+        "--inputs",
+        default="rgb",
+        choices=sorted(INPUTS),
+        help="rgb (the paper's) or rgbd: the aligned depth as a fourth input channel",
+    )
     p.add_argument("--input-size", type=int, nargs=2, default=[320, 240], metavar=("W", "H"))
     p.add_argument(
         "--crop-size",
@@ -96,10 +111,15 @@ def seed_everything(seed: int) -> None:
 def make_loaders(args, num_classes):
     size = tuple(args.input_size)
     crop = tuple(args.crop_size) if args.crop_size else None
-    train_sets = [SegmentationFolder(r, "train", SegmentationPresetTrain(size, crop_size=crop)) for r in args.data]
+    mean, std = input_normalisation(args.inputs)
+    depth = args.inputs == "rgbd"
+    train_sets = [
+        SegmentationFolder(r, "train", SegmentationPresetTrain(size, mean, std, crop_size=crop), depth)
+        for r in args.data
+    ]
     val_sets = []
     for r in args.data:
-        ds = SegmentationFolder(r, "val", SegmentationPresetEval(size))
+        ds = SegmentationFolder(r, "val", SegmentationPresetEval(size, mean, std), depth)
         if args.val_max:
             ds.ids = ds.ids[: args.val_max]
         val_sets.append(ds)
@@ -245,7 +265,7 @@ def main(argv=None):
         print("class pixels %s -> CE weights %s" % (counts.tolist(), np.round(weight.numpy(), 3).tolist()))
     weight = weight.to(device)
 
-    model = build_model(args.arch, num_classes, aux_loss=args.aux_loss)
+    model = build_model(args.arch, num_classes, aux_loss=args.aux_loss, in_channels=INPUTS[args.inputs])
     if args.pretrained:
         copied, total = init_from_checkpoint(model, args.pretrained)
         print("initialised %d of %d tensors from %s" % (copied, total, args.pretrained))
@@ -284,6 +304,7 @@ def main(argv=None):
         "data": [os.path.abspath(d) for d in args.data],
         "train_images": len(train_loader.dataset),
         "seed": args.seed,
+        "inputs": args.inputs,
         "lr": args.lr,
         "batch_size": args.batch_size,
         "class_weights": [float(w) for w in weight.cpu()],
@@ -330,18 +351,22 @@ def main(argv=None):
                 flush=True,
             )
             meta = dict(info, epochs=epoch + 1, train_time_s=round(total_s, 1), val_miou=record.get("val_miou", 0.0))
-            save_model_file(
-                os.path.join(args.output_dir, "model_last.pt"), bare, args.arch, class_names, args.input_size, info=meta
-            )
+            mean, std = input_normalisation(args.inputs)
+            names = ["model_last.pt"]
             if record.get("val_miou", 0.0) >= best:
                 best = record.get("val_miou", 0.0)
+                names.append("model_best.pt")
+            for name in names:
                 save_model_file(
-                    os.path.join(args.output_dir, "model_best.pt"),
+                    os.path.join(args.output_dir, name),
                     bare,
                     args.arch,
                     class_names,
                     args.input_size,
-                    info=meta,
+                    mean,
+                    std,
+                    meta,
+                    args.inputs,
                 )
             torch.save(
                 {

@@ -1,7 +1,8 @@
 """Paired image/mask transforms (torchvision-references style, ROS-free).
 
 Every transform is called as ``image, mask = t(image, mask)`` on tensors: ``image`` uint8
-(3, H, W) until :class:`Normalize` makes it float, ``mask`` (H, W) integer class ids. Geometry is
+(3, H, W), or (4, H, W) with the depth channel of an ``rgbd`` network, until :class:`Normalize`
+makes it float, ``mask`` (H, W) integer class ids. Geometry is
 applied jointly with bilinear interpolation for the image and nearest for the mask (class ids
 are never blended); pixels that a transform brings in from outside the image get mask value
 :data:`IGNORE` (255), which the loss and the metrics skip.
@@ -108,7 +109,7 @@ class RandomAffine:
 
 class RandomIntensity:
     """The paper's random intensity shift: brightness +-``brightness`` x 255, contrast and saturation
-    factors in [1 - c, 1 + c]; image only."""
+    factors in [1 - c, 1 + c]; colour channels only (a depth channel is left as it is)."""
 
     def __init__(self, brightness=0.2, contrast=0.3, saturation=0.3, p=0.8):
         self.brightness, self.contrast, self.saturation, self.p = brightness, contrast, saturation, p
@@ -116,19 +117,34 @@ class RandomIntensity:
     def __call__(self, image, mask):
         if random.random() >= self.p:
             return image, mask
-        img = image.float()
+        img = image[:3].float()
         img = F.adjust_contrast(img / 255.0, random.uniform(1 - self.contrast, 1 + self.contrast))
         img = F.adjust_saturation(img, random.uniform(1 - self.saturation, 1 + self.saturation))
         img = img + random.uniform(-self.brightness, self.brightness)
-        return (img.clamp(0.0, 1.0) * 255.0 + 0.5).to(torch.uint8), mask
+        colour = (img.clamp(0.0, 1.0) * 255.0 + 0.5).to(torch.uint8)
+        return torch.cat([colour, image[3:]]) if image.shape[0] > 3 else colour, mask
+
+
+class RandomDepthDrop:
+    """With probability ``p`` the depth channel (channel 3) becomes 0, "no return": an ``rgbd`` network
+    must still label by colour where the camera sees no depth (glass, black or too-near surfaces)."""
+
+    def __init__(self, p=0.1):
+        self.p = p
+
+    def __call__(self, image, mask):
+        if image.shape[0] > 3 and random.random() < self.p:
+            image = image.clone()
+            image[3:] = 0
+        return image, mask
 
 
 class Normalize:
-    """uint8 image -> float ((x / 255 - mean) / std); mask -> int64."""
+    """uint8 image -> float ((x / 255 - mean) / std), one mean/std per channel; mask -> int64."""
 
     def __init__(self, mean, std):
-        self.mean = torch.tensor(mean, dtype=torch.float32).view(3, 1, 1)
-        self.std = torch.tensor(std, dtype=torch.float32).view(3, 1, 1)
+        self.mean = torch.tensor(mean, dtype=torch.float32).view(-1, 1, 1)
+        self.std = torch.tensor(std, dtype=torch.float32).view(-1, 1, 1)
 
     def __call__(self, image, mask):
         return (image.float() / 255.0 - self.mean) / self.std, mask.long()
