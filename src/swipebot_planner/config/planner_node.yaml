@@ -33,6 +33,10 @@ push_max_jams: 2                # jams per object before its next stall counts a
 push_redirect_distance: 1.0     # m: an object pushed this far in one push with the plan still through it is driven
                                 #   ahead, not out of the way: when another face within 90 degrees pushes clear,
                                 #   push it that way, like after a jam (0 = off; counts towards push_max_jams)
+push_block_distance: 0.15       # m: a push that stalls before the object moved push_jam_distance, with an obstacle
+                                #   (wall, lethal cell or another object) this close ahead of it in the robot's heading,
+                                #   is a jam too: the obstacle held it, its weight is unknown (0 = off; counts towards
+                                #   push_max_jams, after which a stall is too heavy)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -293,6 +293,40 @@ bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
   return true;
 }
 
+bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
+                 const Eigen::Vector2d& direction, double distance, double margin,
+                 const std::vector<std::vector<Eigen::Vector2d>>& others)
+{
+  if (footprint.empty() || !(distance > 0.0))
+  {
+    return false;
+  }
+  if (!sweepClear(grid, footprint, direction, distance, margin))
+  {
+    return true;
+  }
+  // Convex footprints: at each half-cell step of the push, a vertex of one inside the other means they meet.
+  const int steps = std::max(1, static_cast<int>(std::ceil(distance / (0.5 * grid.resolution))));
+  std::vector<Eigen::Vector2d> moved(footprint.size());
+  for (int k = 0; k <= steps; ++k)
+  {
+    const Eigen::Vector2d shift = direction * (distance * k / steps);
+    std::transform(footprint.begin(), footprint.end(), moved.begin(),
+                   [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
+    for (const auto& other : others)
+    {
+      const auto inside = [](const std::vector<Eigen::Vector2d>& polygon)
+      { return [&polygon](const Eigen::Vector2d& v) { return distanceToPolygon(v, polygon) == 0.0; }; };
+      if (!other.empty() && (std::any_of(other.begin(), other.end(), inside(moved)) ||
+                             std::any_of(moved.begin(), moved.end(), inside(other))))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
                    double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)

@@ -44,9 +44,10 @@ std::string NodeParams::validate() const
   {
     return "push_run_up, push_snap_angle and push_sweep_distance must be >= 0, push_lateral_tolerance > 0";
   }
-  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || !(push_redirect_distance >= 0.0))
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || !(push_redirect_distance >= 0.0) ||
+      !(push_block_distance >= 0.0))
   {
-    return "push_jam_distance must be > 0, push_max_jams and push_redirect_distance >= 0";
+    return "push_jam_distance must be > 0, push_max_jams, push_redirect_distance and push_block_distance >= 0";
   }
   return "";
 }
@@ -90,6 +91,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_jam_distance", n.push_jam_distance);
   get("push_max_jams", n.push_max_jams);
   get("push_redirect_distance", n.push_redirect_distance);
+  get("push_block_distance", n.push_block_distance);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -507,6 +509,21 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   return true;
 }
 
+bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Pose2D& pose) const
+{
+  std::vector<std::vector<Eigen::Vector2d>> others;
+  for (const auto& o : objects_)
+  {
+    if (o.id != object.id)
+    {
+      others.push_back(fromMsg(o).footprint);
+    }
+  }
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  return pushBlocked(grid_, fromMsg(object).footprint, heading, config_.node.push_block_distance,
+                     config_.grid.footprint_margin, others);
+}
+
 const swipebot_msgs::SemanticObject* PlannerRos::findObject(uint32_t id) const
 {
   const auto it = std::find_if(objects_.begin(), objects_.end(),
@@ -697,17 +714,25 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =
       decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
+  char jam[96] = "";
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
-    // It moved, then stalled: jammed against something it was pushed into, not too heavy. Back off and push
-    // it another way (its jammed direction is excluded from now on).
+    std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
+  }
+  else if (stalled && heldByObstacle(*stalled, pose) &&
+           jams_.blocked(stalled->id, Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw))))
+  {
+    std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
+  }
+  if (jam[0] != '\0')
+  {
+    // It moved, then stalled, or something right ahead held it: jammed, not known to be too heavy. Back off and
+    // push it another way (its jammed direction is excluded from now on).
     push_dirs_.clear();
     lined_up_.clear();
     path_.clear();
     planner_.invalidate();
-    char text[96];
-    std::snprintf(text, sizeof(text), "object %u jammed after moving %.2f m (", stalled->id, moved);
-    last_failure_ = text + decision_.reason + "), pushing it another way";
+    last_failure_ = jam + (" (" + decision_.reason + "), pushing it another way");
     ROS_WARN("planner: %s", last_failure_.c_str());
   }
   else if (decision_.report_too_heavy)

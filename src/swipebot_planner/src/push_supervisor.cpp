@@ -315,6 +315,17 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
   return true;
 }
 
+bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
+{
+  start_.erase(id);
+  if (static_cast<int>(jammed(id).size()) >= max_jams_)
+  {
+    return false;
+  }
+  addJam(id, direction);
+  return true;
+}
+
 bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
 {
   const auto start = start_.find(id);

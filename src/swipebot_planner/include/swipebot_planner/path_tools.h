@@ -79,6 +79,16 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
 bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
                 double distance, double margin);
 
+/**
+ * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of
+ * the raw costmap farther than margin from it (as sweepClear) or one of others (other objects' footprints, which
+ * the raw costmap does not make lethal when they are movable). A push that stalls without moving such an object is
+ * blocked in that direction; the object is not known to be too heavy.
+ */
+bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
+                 const Eigen::Vector2d& direction, double distance, double margin,
+                 const std::vector<std::vector<Eigen::Vector2d>>& others);
+
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);
 

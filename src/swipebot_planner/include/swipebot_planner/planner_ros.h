@@ -54,6 +54,7 @@ struct NodeParams
   double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
   int push_max_jams = 2;                  // jams per object (each pushes it another way next) before too heavy
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
+  double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   std::string validate() const;
 };
 
@@ -100,13 +101,16 @@ private:
   bool replan(const Pose2D& pose, const ros::Time& now);
   /** A* from start to goal, shortcut, from the exact start (and goal unless it escaped); status on failure. */
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
+  /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
+  const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
+  /** A stalled push of object by the robot at pose: an obstacle within push_block_distance ahead of the object
+   *  in the robot's heading (pushBlocked: lethal cells, other tracked objects) held it. */
+  bool heldByObstacle(const swipebot_msgs::SemanticObject& object, const Pose2D& pose) const;
   /**
    * Replace the crossing of the next pushed object's zone in path_ by a straight push through its centroid,
    * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line
    * already. Leaves path_ as it is when there is no such object or no way to line up.
    */
-  /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
-  const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
   void alignPush(const Eigen::Vector2d& robot);
   /** The pushed object moved push_redirect_distance along ahead with the plan still through it: push it
    *  another way when another face pushes clear (JamMemory::addJam), else carry on. */

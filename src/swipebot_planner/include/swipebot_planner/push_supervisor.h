@@ -122,7 +122,8 @@ private:
 /**
  * Tells a jammed push from a too-heavy object when a push stalls. The current rises the same way in both;
  * what differs is that a light object moved before it stalled (against a wall or a neighbour the camera
- * could not see past it), while a too-heavy one never did. A jam is remembered as the direction the object
+ * could not see past it), while a too-heavy one never did — unless something right ahead of it held it from
+ * the start (blocked). A jam is remembered as the direction the object
  * moved, so that the next push of it goes another way (pushDirection's jammed directions).
  */
 class JamMemory
@@ -144,6 +145,12 @@ public:
    * object is too heavy. Either way the next push starts afresh. moved (optional): m it moved.
    */
   bool stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved = nullptr);
+  /**
+   * A push of id along direction (unit) stalled without moving it, with an obstacle right ahead of it (pushBlocked):
+   * true when that counts as a jam (fewer than max_jams so far), remembering direction; false when the stall
+   * counts as too heavy after all. Call after stalled() returned false.
+   */
+  bool blocked(uint32_t id, const Eigen::Vector2d& direction);
   /**
    * While pushing id: true once its centroid has moved distance since this push began (or since the last true),
    * with direction the unit direction it moved, and fewer than max_jams jams so far. The caller decides whether

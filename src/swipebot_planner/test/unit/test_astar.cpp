@@ -492,6 +492,24 @@ TEST(PathTools, AJammedPushDirectionIsNotTakenAgain)
   EXPECT_GT(d.dot(Eigen::Vector2d(1.1, 1.3).normalized()), 0.99);
 }
 
+TEST(PathTools, AnObstacleRightAheadBlocksAPush)
+{
+  // A box 0.05 m above the wall band (lethal below y = 0.25 in the corridor): pushed -y it is held by the wall,
+  // pushed +x it is free until a second (movable, so not lethal) box 0.1 m ahead of it, pushed +y it is free.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.3, 3.2, 0.7, 2.0);
+  const MovableObject neighbour = box(6, 3.3, 0.3, 3.7, 0.7, 2.0);
+  const SearchGrid grid = buildSearchGrid(costs, { b, neighbour }, {}, SearchGridParams());
+  const std::vector<std::vector<Eigen::Vector2d>> others = { neighbour.footprint };
+  const Eigen::Vector2d down(0.0, -1.0), right(1.0, 0.0), up(0.0, 1.0);
+  EXPECT_TRUE(pushBlocked(grid, b.footprint, down, 0.15, 0.1, others)) << "the wall's far cells";
+  EXPECT_TRUE(pushBlocked(grid, b.footprint, right, 0.15, 0.1, others)) << "the neighbour";
+  EXPECT_FALSE(pushBlocked(grid, b.footprint, right, 0.15, 0.1, {})) << "control: no neighbour, nothing lethal";
+  EXPECT_FALSE(pushBlocked(grid, b.footprint, right, 0.05, 0.1, others)) << "the neighbour is farther than 0.05 m";
+  EXPECT_FALSE(pushBlocked(grid, b.footprint, up, 0.15, 0.1, others));
+  EXPECT_FALSE(pushBlocked(grid, b.footprint, down, 0.0, 0.1, others)) << "0 = off";
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a

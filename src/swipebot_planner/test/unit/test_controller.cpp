@@ -274,6 +274,26 @@ TEST(JamMemory, AnObjectThatMovedThenStalledIsJammedNotTooHeavy)
   EXPECT_TRUE(jams.jammed(4).empty());
 }
 
+TEST(JamMemory, AnUnmovedObjectHeldByAnObstacleIsBlockedUpToMaxJams)
+{
+  JamMemory jams(0.2, 2);
+  jams.pushing(3, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_FALSE(jams.stalled(3, Eigen::Vector2d(2.02, 0.0))) << "it did not move";
+  EXPECT_TRUE(jams.blocked(3, Eigen::Vector2d(0.0, 1.0)));  // a wall right ahead of it held it
+  ASSERT_EQ(jams.jammed(3).size(), 1u);
+  EXPECT_NEAR(jams.jammed(3)[0].y(), 1.0, 1e-12);
+  // The push begins afresh: the next stall is measured from the next push's start.
+  double moved = -1.0;
+  EXPECT_FALSE(jams.stalled(3, Eigen::Vector2d(9.0, 0.0), &moved));
+  EXPECT_EQ(moved, 0.0);
+  jams.pushing(3, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_TRUE(jams.stalled(3, Eigen::Vector2d(2.3, 0.0))) << "moved, then jammed: the second jam";
+  EXPECT_FALSE(jams.blocked(3, Eigen::Vector2d(-1.0, 0.0))) << "max_jams used up: too heavy after all";
+  EXPECT_EQ(jams.jammed(3).size(), 2u);
+  JamMemory never(0.2, 0);
+  EXPECT_FALSE(never.blocked(4, Eigen::Vector2d(1.0, 0.0))) << "max_jams 0: every stall is too heavy";
+}
+
 TEST(JamMemory, AnObjectDrivenAheadAlongThePlanIsMovedFar)
 {
   JamMemory jams(0.2, 2);
