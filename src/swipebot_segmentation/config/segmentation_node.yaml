@@ -3,7 +3,7 @@
 # with the reason when a value is invalid.
 perception: network        # "network": run the model on /camera/color/image_raw; "oracle": turn the
                            # simulator's /camera/ground_truth/labels into the same outputs (confidence 1.0)
-model_path: ""             # model file (.pt, see MODEL_CARD.md); "" = the shipped models/lraspp_mobilenet_v3_large.pt.
+model_path: ""             # model file (.pt, see MODEL_CARD.md); "" = the shipped models/lraspp_mobilenet_v3_large_rgbd.pt.
                            # Unused in oracle mode.
 semantic_classes: ""       # semantic_classes.yaml; "" = swipebot_msgs' shipped file. The model's class
                            # count must equal its num_classes or the node refuses to start

@@ -49,6 +49,10 @@ class RunFailed(RuntimeError):
         self.reason = reason
 
 
+MASTER_ATTEMPTS = 3
+"""Masters started on a port picked free (--port 0) before bringup gives up."""
+
+
 def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -288,7 +292,7 @@ class Bringup:
     def _environment(self) -> dict[str, str]:
         port = self.opts.port or free_port()
         env = dict(os.environ)
-        env["ROS_MASTER_URI"] = "http://%s:%d" % (self.opts.host, port)
+        env["ROS_MASTER_URI"] = self._master_uri(port)
         if self.opts.host in ("localhost", "127.0.0.1"):
             env.pop("ROS_IP", None)
             env["ROS_HOSTNAME"] = "localhost"
@@ -299,6 +303,9 @@ class Bringup:
         os.environ.update(env)  # rospy, rosparam and rosgraph in this process use the same master
         return env
 
+    def _master_uri(self, port: int) -> str:
+        return "http://%s:%d" % (self.opts.host, port)
+
     def _master_online(self) -> bool:
         import rosgraph
 
@@ -308,14 +315,30 @@ class Bringup:
         if self._master_online():
             print("bringup: using the running master at %s" % os.environ["ROS_MASTER_URI"], flush=True)
             return
-        port = int(os.environ["ROS_MASTER_URI"].rsplit(":", 1)[1])
-        self.supervisor.start("roscore", ["roscore", "-p", str(port)])
-        deadline = time.monotonic() + 30
-        while not self._master_online():
-            self.supervisor.check()
-            if time.monotonic() > deadline:
-                raise RunFailed(EXIT_CHILD_DIED, "the ROS master did not come up within 30 s")
-            time.sleep(0.2)
+        for attempt in range(1, MASTER_ATTEMPTS + 1):
+            port = int(os.environ["ROS_MASTER_URI"].rsplit(":", 1)[1])
+            roscore = self.supervisor.start("roscore", ["roscore", "-p", str(port)])
+            deadline = time.monotonic() + 30
+            try:
+                while not self._master_online():
+                    self.supervisor.check()
+                    if time.monotonic() > deadline:
+                        raise RunFailed(EXIT_CHILD_DIED, "the ROS master did not come up within 30 s")
+                    time.sleep(0.2)
+                return
+            except ChildDied as exc:
+                # A port picked free (--port 0) can be taken by another process before roscore binds it (batch
+                # runs start masters back to back): try another one. A port the user chose is theirs to free.
+                if self.opts.port or attempt == MASTER_ATTEMPTS:
+                    raise
+                self.supervisor.children.remove(roscore)
+                uri = self._master_uri(free_port())
+                os.environ["ROS_MASTER_URI"] = self.supervisor.env["ROS_MASTER_URI"] = uri
+                print(
+                    "bringup: the master on port %d died while starting (%s); retrying at %s"
+                    % (port, str(exc).splitlines()[0], uri),
+                    flush=True,
+                )
 
     def _upload_parameters(self) -> None:
         import rosparam

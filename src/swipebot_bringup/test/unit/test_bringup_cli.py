@@ -84,3 +84,34 @@ def test_solvability_keeps_the_fragile_keep_out():
     assert classes.by_name("glass_vase").keep_out_m == pytest.approx(0.3)
     assert shortest_path(sc, classes, max_push_force=70.0) is not None
     assert shortest_path(sc, classes, max_push_force=70.0, keep_out=True) is None
+
+
+def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, monkeypatch):
+    """Batch runs pick a free port per run; another process can take it before roscore binds it (random:14 of
+    a 50-corridor batch died so). bringup starts the master again on another free port."""
+    import os
+    import socket
+
+    from swipebot_bringup import launcher
+    from swipebot_bringup.supervisor import Supervisor
+
+    taken = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    taken.bind(("127.0.0.1", 0))  # bound, not listening: roscore's bind fails, a call to it is refused
+    port = taken.getsockname()[1]
+    picks = iter([port])
+    real_free_port = launcher.free_port
+    monkeypatch.setattr(launcher, "free_port", lambda: next(picks, None) or real_free_port())
+    monkeypatch.setattr(os, "environ", dict(os.environ))  # bringup sets ROS_MASTER_URI & co. for its process
+    run = Bringup(BringupOptions(port=0, out_dir=str(tmp_path)))
+    env = run._environment()
+    assert env["ROS_MASTER_URI"].endswith(":%d" % port)
+    run.supervisor = Supervisor(log_dir=str(tmp_path / "logs"), env=env)
+    try:
+        run._start_master()
+        uri = os.environ["ROS_MASTER_URI"]
+        assert not uri.endswith(":%d" % port) and run.supervisor.env["ROS_MASTER_URI"] == uri
+        assert run._master_online()
+        assert [c.name for c in run.supervisor.children] == ["roscore"]
+    finally:
+        run.supervisor.stop_all()
+        taken.close()

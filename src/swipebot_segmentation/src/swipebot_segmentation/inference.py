@@ -49,6 +49,12 @@ class Segmenter:
         std_t = torch.tensor(std, dtype=torch.float32, device=self.device).view(1, -1, 1, 1)
         self._scale = 1.0 / (255.0 * std_t)
         self._shift = -mean_t / std_t
+        bias = self.meta.get("logit_bias")
+        self._logit_bias = (
+            torch.tensor(bias, dtype=torch.float32, device=self.device).view(1, -1, 1, 1)
+            if bias and any(bias)
+            else None
+        )
 
     def _optimized(self):
         """The network traced at the input size, frozen and optimised for inference (batch-norm
@@ -69,7 +75,8 @@ class Segmenter:
 
     @torch.inference_mode()
     def logits(self, rgb: np.ndarray, depth: np.ndarray | None = None) -> torch.Tensor:
-        """The network's (1, C, h, w) logits at the input size for an HxWx3 uint8 RGB image.
+        """The network's (1, C, h, w) logits at the input size for an HxWx3 uint8 RGB image, plus the model
+        file's ``logit_bias`` (labels, confidence and the evaluated cross-entropy all come from these).
 
         ``depth`` (uint16 mm or float m, aligned to ``rgb``, same size) is required by an ``rgbd``
         model and ignored by an ``rgb`` one.
@@ -87,7 +94,8 @@ class Segmenter:
                 depth = cv2.resize(depth, (w, h), interpolation=cv2.INTER_NEAREST)
             image = np.dstack([image, depth_channel(depth)])
         x = torch.from_numpy(np.ascontiguousarray(image)).to(self.device).permute(2, 0, 1).unsqueeze(0).float()
-        return self._forward(x * self._scale + self._shift)["out"]
+        out = self._forward(x * self._scale + self._shift)["out"]
+        return out if self._logit_bias is None else out + self._logit_bias
 
     @staticmethod
     def labels_from_logits(logits: torch.Tensor, out_hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:

@@ -16,6 +16,9 @@ Model file (``torch.save`` of a plain dict, loadable with ``torch.load(weights_o
 ``mean``, ``std``  per-channel normalisation of the input scaled to [0, 1] (3 values; 4 for ``rgbd``)
 ``inputs``         ``"rgb"`` (the paper's colour input; files without the key) or ``"rgbd"``: colour plus
                    the aligned depth as a fourth channel (:func:`depth_channel`)
+``logit_bias``     optional: per-class values added to the network's logits before labels and confidence
+                   (``train`` writes ``-log(class weight)``: it undoes the class-weighted loss, "logit
+                   adjustment", so that labels follow the data's class frequencies; default 0)
 ``state_dict``     the network's weights (no auxiliary head)
 ``info``           free-form dict of strings / numbers (training command, epochs, metrics)
 =================  ==========================================================================
@@ -188,6 +191,7 @@ def save_model_file(
     std=IMAGENET_STD,
     info: dict | None = None,
     inputs: str = "rgb",
+    logit_bias=None,
 ) -> None:
     """Write a model file (weights without the auxiliary head, as float32)."""
     if len(mean) != INPUTS[inputs] or len(std) != INPUTS[inputs]:
@@ -203,6 +207,7 @@ def save_model_file(
         "mean": [float(m) for m in mean],
         "std": [float(s) for s in std],
         "inputs": inputs,
+        "logit_bias": [float(b) for b in (logit_bias if logit_bias is not None else [0.0] * len(class_names))],
         "state_dict": state,
         "info": dict(info or {}),
     }
@@ -245,6 +250,9 @@ def load_model_file(path: str, class_names: list[str] | None = None) -> tuple[to
         raise ModelFileError("%s: unknown inputs %r (known: %s)" % (path, inputs, ", ".join(INPUTS)))
     if len(data["mean"]) != INPUTS[inputs] or len(data["std"]) != INPUTS[inputs]:
         raise ModelFileError("%s: %s inputs need %d mean/std values" % (path, inputs, INPUTS[inputs]))
+    bias = data.get("logit_bias", [0.0] * num_classes)
+    if len(bias) != num_classes or not all(np.isfinite(b) for b in bias):
+        raise ModelFileError("%s: logit_bias needs %d finite values, got %r" % (path, num_classes, bias))
     model = build_model(data["arch"], num_classes, in_channels=INPUTS[inputs])
     try:
         model.load_state_dict(data["state_dict"], strict=True)
@@ -253,7 +261,20 @@ def load_model_file(path: str, class_names: list[str] | None = None) -> tuple[to
     model.eval()
     meta = {k: v for k, v in data.items() if k != "state_dict"}
     meta["inputs"] = inputs
+    meta["logit_bias"] = [float(b) for b in bias]
     return model, meta
+
+
+def set_logit_bias(path: str, bias, out: str | None = None) -> None:
+    """Rewrite a model file (to ``out``, default in place) with ``logit_bias`` set; weights unchanged."""
+    data = _torch_load(path)
+    load_model_file(path)  # refuse a file that is not a model file
+    if len(bias) != int(data["num_classes"]):
+        raise ValueError("logit_bias needs %d values, got %d" % (data["num_classes"], len(bias)))
+    data["logit_bias"] = [float(b) for b in bias]
+    target = out or path
+    torch.save(data, target + ".tmp")
+    os.replace(target + ".tmp", target)
 
 
 def class_names_by_id(classes) -> list[str]:

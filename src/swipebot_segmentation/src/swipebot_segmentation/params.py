@@ -12,7 +12,7 @@ import os
 
 PERCEPTION_MODES = ("network", "oracle")
 PACKAGE_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-DEFAULT_MODEL = os.path.join(PACKAGE_DIR, "models", "lraspp_mobilenet_v3_large.pt")
+DEFAULT_MODEL = os.path.join(PACKAGE_DIR, "models", "lraspp_mobilenet_v3_large_rgbd.pt")
 
 
 class ParamsError(ValueError):

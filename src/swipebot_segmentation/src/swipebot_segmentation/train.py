@@ -263,6 +263,8 @@ def main(argv=None):
             "train images %d, val images %d" % (len(train_loader.dataset), len(val_loader.dataset) if val_loader else 0)
         )
         print("class pixels %s -> CE weights %s" % (counts.tolist(), np.round(weight.numpy(), 3).tolist()))
+    # Undone at inference (model file's logit_bias): -log(weight); 0 for a class the data lacks (weight 0).
+    logit_bias = [-float(np.log(w)) if w > 0 else 0.0 for w in weight.tolist()]
     weight = weight.to(device)
 
     model = build_model(args.arch, num_classes, aux_loss=args.aux_loss, in_channels=INPUTS[args.inputs])
@@ -367,6 +369,7 @@ def main(argv=None):
                     std,
                     meta,
                     args.inputs,
+                    logit_bias,
                 )
             torch.save(
                 {

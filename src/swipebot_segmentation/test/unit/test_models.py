@@ -7,7 +7,7 @@ import torch
 
 from swipebot_segmentation import transforms as T
 from swipebot_segmentation.inference import Segmenter
-from swipebot_segmentation.models import ModelFileError, build_model, load_model_file, save_model_file
+from swipebot_segmentation.models import ModelFileError, build_model, load_model_file, save_model_file, set_logit_bias
 from swipebot_segmentation.presets import SegmentationPresetTrain
 from swipebot_segmentation.train import criterion
 
@@ -101,3 +101,24 @@ def test_paired_transforms_keep_class_ids():
     rot_img, rot_mask = T.RandomAffine(degrees=30, translate=0.2, scale=(0.8, 0.9), p=1.0)(image, mask)
     assert (rot_mask == 255).any()  # pixels brought in from outside are ignored, not background
     assert set(torch.unique(rot_mask).tolist()) <= {0, 3, 255}
+
+
+def test_logit_bias_is_added_to_the_logits_and_checked(tiny_model_file, tmp_path):
+    path, _ = tiny_model_file
+    rgb = np.random.default_rng(1).integers(0, 255, (48, 64, 3), dtype=np.uint8)
+    plain = Segmenter.from_file(path, NAMES)
+    biased_path = str(tmp_path / "biased.pt")
+    set_logit_bias(path, [0.0, 0.0, 0.0, 0.0, 100.0], biased_path)
+    biased = Segmenter.from_file(biased_path, NAMES)
+    torch.testing.assert_close(biased.logits(rgb)[:, :4], plain.logits(rgb)[:, :4])
+    torch.testing.assert_close(biased.logits(rgb)[:, 4] - 100.0, plain.logits(rgb)[:, 4])
+    labels, conf = biased.predict(rgb)
+    assert (labels == 4).all() and (conf > 0.99).all()
+    assert load_model_file(path, NAMES)[1]["logit_bias"] == [0.0] * 5  # the original file is untouched
+    with pytest.raises(ValueError, match="5 values"):
+        set_logit_bias(path, [0.0, 1.0], str(tmp_path / "short.pt"))
+    data = torch.load(path, weights_only=True)
+    data["logit_bias"] = [0.0, 0.0, float("nan"), 0.0, 0.0]
+    torch.save(data, tmp_path / "nan.pt")
+    with pytest.raises(ModelFileError, match="logit_bias needs 5 finite values"):
+        load_model_file(str(tmp_path / "nan.pt"), NAMES)

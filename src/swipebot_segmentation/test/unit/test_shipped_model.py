@@ -13,6 +13,7 @@ import torch
 from swipebot_segmentation.dataset import read_sample, read_split
 from swipebot_segmentation.inference import Segmenter
 from swipebot_segmentation.metrics import ConfusionMatrix
+from swipebot_segmentation.models import INPUTS
 from swipebot_segmentation.params import DEFAULT_MODEL
 
 NAMES = ["background", "box", "trash_can", "food_trolley", "glass_vase"]
@@ -25,7 +26,8 @@ def test_shipped_model_metadata_and_size():
     assert os.path.getsize(DEFAULT_MODEL) <= 20 * 1024 * 1024
     data = torch.load(DEFAULT_MODEL, map_location="cpu", weights_only=True)
     assert data["arch"] == "lraspp_mobilenet_v3_large" and data["class_names"] == NAMES
-    assert data["input_size"] == [320, 240] and len(data["mean"]) == 3 and len(data["std"]) == 3
+    channels = INPUTS[data.get("inputs", "rgb")]
+    assert data["input_size"] == [320, 240] and len(data["mean"]) == channels and len(data["std"]) == channels
 
 
 def test_shipped_model_labels_rendered_test_images():
@@ -33,9 +35,9 @@ def test_shipped_model_labels_rendered_test_images():
     seg = Segmenter.from_file(DEFAULT_MODEL, NAMES)
     cm = ConfusionMatrix(len(NAMES))
     for sid in read_split(SAMPLE, "test"):
-        rgb, labels = read_sample(SAMPLE, sid)
-        assert rgb.shape == (480, 640, 3)
-        pred, conf = seg.predict(rgb)
+        rgb, labels, depth = read_sample(SAMPLE, sid, depth=True)
+        assert rgb.shape == (480, 640, 3) and depth.shape == (480, 640)
+        pred, conf = seg.predict(rgb, depth)  # depth is used by an rgbd model, ignored by an rgb one
         assert pred.shape == labels.shape and ((conf > 0) & (conf <= 1.0 + 1e-6)).all()
         cm.update(
             torch.from_numpy(labels.astype(np.int64)).flatten(), torch.from_numpy(pred.astype(np.int64)).flatten()

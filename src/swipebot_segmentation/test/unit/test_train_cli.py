@@ -52,6 +52,10 @@ def test_train_resume_and_evaluate(tmp_path):
     assert os.path.getsize(os.path.join(out, "curves.png")) > 1000
     _model, meta = load_model_file(os.path.join(out, "model_last.pt"), NAMES)
     assert meta["info"]["epochs"] == 2 and meta["input_size"] == [48, 32]
+    # The class weighting is undone at inference: logit_bias = -log(weight).
+    weights = np.array(meta["info"]["class_weights"])
+    expected = np.where(weights > 0, -np.log(np.where(weights > 0, weights, 1.0)), 0.0)  # 0: class not in the data
+    np.testing.assert_allclose(meta["logit_bias"], expected, rtol=1e-5, atol=1e-6)
     ev = str(tmp_path / "eval")
     assert (
         evaluate.main(
