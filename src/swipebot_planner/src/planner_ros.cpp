@@ -509,7 +509,7 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   return true;
 }
 
-bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Pose2D& pose) const
+bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
 {
   std::vector<std::vector<Eigen::Vector2d>> others;
   for (const auto& o : objects_)
@@ -519,7 +519,6 @@ bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, con
       others.push_back(fromMsg(o).footprint);
     }
   }
-  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   return pushBlocked(grid_, fromMsg(object).footprint, heading, config_.node.push_block_distance,
                      config_.grid.footprint_margin, others);
 }
@@ -714,13 +713,13 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =
       decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   char jam[96] = "";
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
   }
-  else if (stalled && heldByObstacle(*stalled, pose) &&
-           jams_.blocked(stalled->id, Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw))))
+  else if (stalled && heldByObstacle(*stalled, heading) && jams_.blocked(stalled->id, heading))
   {
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
   }

@@ -122,7 +122,7 @@ def main(argv=None):
     )
     oracle = FramePipeline(classes, None, projector)
     o_med, o_mean = measure(oracle, (color, depth, info, gt), 50)
-    print("%-30s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  [peer]" % ("oracle", 1e3 * o_med, 1e3 * o_mean, 1 / o_med))
+    print("%-32s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  [peer]" % ("oracle", 1e3 * o_med, 1e3 * o_mean, 1 / o_med))
     archs = args.archs.split(",")
     # The default network also with colour + depth input (the depth channel is made per frame).
     runs = [(arch, "rgb") for arch in archs] + [(a, "rgbd") for a in archs if a == DEFAULT_ARCH]
@@ -138,7 +138,7 @@ def main(argv=None):
             goal = "  goal <= 50 ms: %s" % ("met" if med <= 0.050 else "NOT met")
         name = arch + (" RGB-D" if inputs == "rgbd" else "")
         print(
-            "%-30s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  ratio to oracle %6.1fx%s"
+            "%-32s median %8.1f ms  mean %8.1f ms  (%6.1f Hz)  ratio to oracle %6.1fx%s"
             % (name, 1e3 * med, 1e3 * mean, 1 / med, med / o_med, goal)
         )
     return 0

@@ -103,9 +103,9 @@ private:
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
-  /** A stalled push of object by the robot at pose: an obstacle within push_block_distance ahead of the object
-   *  in the robot's heading (pushBlocked: lethal cells, other tracked objects) held it. */
-  bool heldByObstacle(const swipebot_msgs::SemanticObject& object, const Pose2D& pose) const;
+  /** A stalled push of object by the robot facing heading (unit): an obstacle within push_block_distance ahead of
+   *  the object along heading (pushBlocked: lethal cells, other tracked objects) held it. */
+  bool heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
   /**
    * Replace the crossing of the next pushed object's zone in path_ by a straight push through its centroid,
    * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line
