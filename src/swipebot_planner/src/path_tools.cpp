@@ -307,6 +307,8 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
   }
   // Convex footprints: at each half-cell step of the push, a vertex of one inside the other means they meet.
   const int steps = std::max(1, static_cast<int>(std::ceil(distance / (0.5 * grid.resolution))));
+  const auto inside = [](const std::vector<Eigen::Vector2d>& polygon)
+  { return [&polygon](const Eigen::Vector2d& v) { return distanceToPolygon(v, polygon) == 0.0; }; };
   std::vector<Eigen::Vector2d> moved(footprint.size());
   for (int k = 0; k <= steps; ++k)
   {
@@ -315,8 +317,6 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
                    [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
     for (const auto& other : others)
     {
-      const auto inside = [](const std::vector<Eigen::Vector2d>& polygon)
-      { return [&polygon](const Eigen::Vector2d& v) { return distanceToPolygon(v, polygon) == 0.0; }; };
       if (!other.empty() && (std::any_of(other.begin(), other.end(), inside(moved)) ||
                              std::any_of(moved.begin(), moved.end(), inside(other))))
       {

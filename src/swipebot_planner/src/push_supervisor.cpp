@@ -307,7 +307,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
     return false;
   }
   start_.erase(start);
-  if (!(shift.norm() >= jam_distance_) || static_cast<int>(jammed(id).size()) >= max_jams_)
+  if (!(shift.norm() >= jam_distance_) || !jamsLeft(id))
   {
     return false;
   }
@@ -318,7 +318,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
 bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 {
   start_.erase(id);
-  if (static_cast<int>(jammed(id).size()) >= max_jams_)
+  if (!jamsLeft(id))
   {
     return false;
   }
@@ -329,7 +329,7 @@ bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
 {
   const auto start = start_.find(id);
-  if (start == start_.end() || !(distance > 0.0) || static_cast<int>(jammed(id).size()) >= max_jams_)
+  if (start == start_.end() || !(distance > 0.0) || !jamsLeft(id))
   {
     return false;
   }
@@ -341,6 +341,11 @@ bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double di
   *direction = shift.normalized();
   start->second = centroid;
   return true;
+}
+
+bool JamMemory::jamsLeft(uint32_t id) const
+{
+  return static_cast<int>(jammed(id).size()) < max_jams_;
 }
 
 void JamMemory::addJam(uint32_t id, const Eigen::Vector2d& direction)

@@ -163,6 +163,9 @@ public:
   const std::vector<Eigen::Vector2d>& jammed(uint32_t id) const;
 
 private:
+  /** Fewer than max_jams jams of id so far. */
+  bool jamsLeft(uint32_t id) const;
+
   double jam_distance_;
   int max_jams_;
   std::map<uint32_t, Eigen::Vector2d> start_;
