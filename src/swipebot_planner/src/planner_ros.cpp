@@ -129,6 +129,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("progress_timeout", s.progress_timeout);
   get("progress_distance", s.progress_distance);
   get("stuck_timeout", s.stuck_timeout);
+  get("oscillation_timeout", s.oscillation_timeout);
+  get("oscillation_distance", s.oscillation_distance);
   get("back_off_distance", s.back_off_distance);
   get("back_off_speed", s.back_off_speed);
   get("back_off_timeout", s.back_off_timeout);
@@ -715,6 +717,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   char jam[96] = "";
+  uint32_t too_heavy = decision_.report_too_heavy ? decision_.heavy_object : 0;
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
@@ -723,10 +726,25 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
   }
+  else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object))
+  {
+    // Dithering on the way to the pre-push pose of this push: that way in is not there. Another direction,
+    // while jams are left; then nothing can push it from here and it is reported like a too-heavy one.
+    const uint32_t id = decision_.pushed_object;
+    stalled = findObject(id);
+    if (jams_.blocked(id, push_dirs_[id]))
+    {
+      std::snprintf(jam, sizeof(jam), "object %u cannot be lined up behind", id);
+    }
+    else if (stalled)
+    {
+      too_heavy = id;
+    }
+  }
   if (jam[0] != '\0')
   {
-    // It moved, then stalled, or something right ahead held it: jammed, not known to be too heavy. Back off and
-    // push it another way (its jammed direction is excluded from now on).
+    // It moved, then stalled, or something right ahead held it, or its pre-push pose cannot be reached: jammed,
+    // not known to be too heavy. Back off and push it another way (the jammed direction is excluded from now on).
     push_dirs_.clear();
     lined_up_.clear();
     path_.clear();
@@ -734,12 +752,12 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     last_failure_ = jam + (" (" + decision_.reason + "), pushing it another way");
     ROS_WARN("planner: %s", last_failure_.c_str());
   }
-  else if (decision_.report_too_heavy)
+  else if (too_heavy != 0)
   {
     swipebot_msgs::ObjectFeedback feedback;
     feedback.header.stamp = now;
     feedback.header.frame_id = config_.node.global_frame;
-    feedback.object_id = decision_.heavy_object;
+    feedback.object_id = too_heavy;
     feedback.state = swipebot_msgs::SemanticObject::STATE_TOO_HEAVY;
     feedback.reason = decision_.reason;
     feedback_pub_.publish(feedback);
@@ -747,10 +765,12 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     {
       heavy_[stalled->id] = fromMsg(*stalled);
     }
+    push_dirs_.clear();
+    lined_up_.clear();
     grid_dirty_ = true;
     path_.clear();
     planner_.invalidate();
-    last_failure_ = "object " + std::to_string(decision_.heavy_object) + " too heavy: " + decision_.reason;
+    last_failure_ = "object " + std::to_string(too_heavy) + " too heavy: " + decision_.reason;
     ROS_WARN("planner: %s", last_failure_.c_str());
   }
   else if (!decision_.reason.empty() && decision_.mode == Mode::kBackingOff && decision_.reason != last_failure_)

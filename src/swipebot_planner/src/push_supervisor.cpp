@@ -47,6 +47,10 @@ std::string SupervisorParams::validate() const
   {
     return "progress_timeout and stuck_timeout must be > 0, progress_distance >= 0";
   }
+  if (!(oscillation_timeout >= 0.0) || !(oscillation_distance > 0.0))
+  {
+    return "oscillation_timeout must be >= 0 (0 = off), oscillation_distance > 0";
+  }
   if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
   {
     return "back_off_distance must be >= 0, back_off_speed and back_off_timeout > 0";
@@ -82,6 +86,18 @@ bool PushSupervisor::stuck(const Observation& obs)
     return false;
   }
   return obs.now - stuck_time_ >= params_.stuck_timeout;
+}
+
+bool PushSupervisor::oscillating(const Observation& obs)
+{
+  if (!(params_.oscillation_timeout > 0.0) ||
+      (obs.position - oscillation_position_).norm() >= params_.oscillation_distance)
+  {
+    oscillation_position_ = obs.position;
+    oscillation_time_ = obs.now;
+    return false;
+  }
+  return obs.now - oscillation_time_ >= params_.oscillation_timeout;
 }
 
 bool PushSupervisor::stalled(const Observation& obs)
@@ -170,6 +186,13 @@ Decision PushSupervisor::update(const Observation& obs)
     // clock starts afresh.
     stuck_position_ = obs.position;
     stuck_time_ = obs.now;
+  }
+  if (mode_ == Mode::kIdle || mode_ == Mode::kPushing || dt > 1.0)
+  {
+    // The oscillation clock runs through back-offs and replans (coming back to the same place after each is
+    // the oscillation), not through a push (supervised by its own progress) or a hold.
+    oscillation_position_ = obs.position;
+    oscillation_time_ = obs.now;
   }
   if (obs.currents_valid)
   {
@@ -261,6 +284,23 @@ Decision PushSupervisor::update(const Observation& obs)
                     obs.now - since, modeName(mode_));
       pushed_object_ = 0;
       return backOff(obs, reason, false);
+    }
+    if (oscillating(obs))
+    {
+      // Back and forth (or round in circles) near one place, each wiggle enough to defeat the stuck check: the
+      // node gives up the way it was trying (the pre-push pose of the object approached).
+      char reason[128];
+      std::snprintf(reason, sizeof(reason), "oscillating: not %.2f m away from where it was %.1f s ago while %s",
+                    params_.oscillation_distance, obs.now - oscillation_time_, modeName(mode_));
+      if (mode_ != Mode::kApproaching)
+      {
+        pushed_object_ = 0;
+      }
+      oscillation_position_ = obs.position;
+      oscillation_time_ = obs.now;
+      Decision d = backOff(obs, reason, false);
+      d.oscillating = true;
+      return d;
     }
   }
   return classify(obs);

@@ -36,6 +36,8 @@ struct SupervisorParams
   double progress_distance = 0.05;     // m
   double stuck_timeout = 8.0;          // s: following/approaching/pushing without moving progress_distance in this
                                        //   time, whatever was commanded (turning, stopped by the look-ahead check)
+  double oscillation_timeout = 20.0;   // s: following/approaching without getting oscillation_distance away from
+  double oscillation_distance = 0.5;   //   m where this began is oscillating (move_base's pair; 0 s = off)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -69,7 +71,8 @@ struct Decision
   bool replan_now = false;
   bool report_too_heavy = false;  // this cycle: report heavy_object as too heavy
   uint32_t heavy_object = 0;
-  std::string reason;  // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s"
+  bool oscillating = false;  // this cycle: the robot dithered in place approaching pushed_object (0 = none)
+  std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s"
 };
 
 class PushSupervisor
@@ -100,6 +103,8 @@ private:
   bool stalled(const Observation& obs);
   /** True when moved less than progress_distance for stuck_timeout, whatever was commanded. */
   bool stuck(const Observation& obs);
+  /** True when not oscillation_distance away from where the oscillation clock started for oscillation_timeout. */
+  bool oscillating(const Observation& obs);
   /** Start time of the no-progress run that stalled (driving) or got stuck, -1 when neither. */
   double noProgressSince(const Observation& obs);
   Decision classify(const Observation& obs);
@@ -115,6 +120,8 @@ private:
   double progress_time_ = 0.0;
   Eigen::Vector2d stuck_position_{ 0.0, 0.0 };
   double stuck_time_ = 0.0;
+  Eigen::Vector2d oscillation_position_{ 0.0, 0.0 };
+  double oscillation_time_ = 0.0;
   Eigen::Vector2d back_off_start_{ 0.0, 0.0 };
   double back_off_time_ = 0.0;
 };

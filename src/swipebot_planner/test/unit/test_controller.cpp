@@ -239,6 +239,81 @@ TEST(PushSupervisor, StuckWhilePushingWithoutDrivingIsAStallOfTheObject)
   EXPECT_NE(d.reason.find("while pushing"), std::string::npos) << d.reason;
 }
 
+namespace
+{
+/** Approaching object 7 two metres on, driving back and forth over 0.2 m (each wiggle defeats the stuck check). */
+Observation wiggling(double now)
+{
+  Observation o = pushingObs(now, 1.0, 1.0 + 0.2 * std::abs(std::remainder(now, 1.0)) * 2.0);
+  o.distance_to_object = 2.0;
+  return o;
+}
+
+/** Runs sup from t until it backs off or until end; the last decision. */
+Decision runUntilBackOff(PushSupervisor* sup, double* t, double end, Observation (*obs)(double))
+{
+  Decision d;
+  for (; *t < end && d.mode != Mode::kBackingOff; *t += 0.05)
+  {
+    d = sup->update(obs(*t));
+  }
+  return d;
+}
+}  // namespace
+
+TEST(PushSupervisor, DitheringWhileApproachingOscillatesAndNamesTheObject)
+{
+  PushSupervisor sup;
+  double t = 0.0;
+  const Decision d = runUntilBackOff(&sup, &t, 60.0, wiggling);
+  ASSERT_EQ(d.mode, Mode::kBackingOff) << "never noticed";
+  EXPECT_TRUE(d.oscillating);
+  EXPECT_EQ(d.pushed_object, 7u);
+  EXPECT_FALSE(d.report_too_heavy);
+  EXPECT_NEAR(t, sup.params().oscillation_timeout, 0.2);
+  EXPECT_NE(d.reason.find("oscillating"), std::string::npos) << d.reason;
+  EXPECT_NE(d.reason.find("while approaching"), std::string::npos) << d.reason;
+
+  // Steady progress at 0.4 m/s never oscillates.
+  PushSupervisor steady;
+  t = 0.0;
+  const Decision s = runUntilBackOff(&steady, &t, 60.0,
+                                     [](double now)
+                                     {
+                                       Observation o = pushingObs(now, 1.0, 0.4 * now);
+                                       o.distance_to_object = 2.0;
+                                       return o;
+                                     });
+  EXPECT_NE(s.mode, Mode::kBackingOff) << s.reason;
+
+  // Off with oscillation_timeout 0.
+  SupervisorParams off;
+  off.oscillation_timeout = 0.0;
+  ASSERT_EQ(off.validate(), "");
+  PushSupervisor never(off);
+  t = 0.0;
+  EXPECT_NE(runUntilBackOff(&never, &t, 60.0, wiggling).mode, Mode::kBackingOff);
+  off.oscillation_distance = 0.0;
+  EXPECT_NE(off.validate(), "");
+}
+
+TEST(PushSupervisor, APushRestartsTheOscillationClock)
+{
+  PushSupervisor sup;
+  double t = 0.0;
+  const double half = 0.6 * sup.params().oscillation_timeout;
+  EXPECT_NE(runUntilBackOff(&sup, &t, half, wiggling).mode, Mode::kBackingOff);
+  for (const double end = t + 1.0; t < end; t += 0.05)
+  {
+    EXPECT_EQ(sup.update(pushingObs(t, 1.0, 1.0 + 0.1 * (t - end + 1.0))).mode, Mode::kPushing);
+  }
+  const double resumed = t;
+  const Decision d = runUntilBackOff(&sup, &t, resumed + 2.0 * half, wiggling);
+  ASSERT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_TRUE(d.oscillating);
+  EXPECT_NEAR(t - resumed, sup.params().oscillation_timeout, 0.3);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
