@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -11,6 +12,20 @@ namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCos45 = 0.70710678118654752;  // a push within 45 degrees of a jammed one is that push
+constexpr double kCos100 =
+    -0.17364817766693033;  // faces within 100 degrees of the crossing: a side push of a straight one
+
+/** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
+bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
+{
+  if (a.empty() || b.empty())
+  {
+    return false;
+  }
+  const auto inside = [](const std::vector<Eigen::Vector2d>& polygon)
+  { return [&polygon](const Eigen::Vector2d& v) { return distanceToPolygon(v, polygon) == 0.0; }; };
+  return std::any_of(b.begin(), b.end(), inside(a)) || std::any_of(a.begin(), a.end(), inside(b));
+}
 
 /** Calls fn(point, ds) at the midpoints of sub-steps of at most `step` metres along a -> b; stops on false. */
 template <typename Fn>
@@ -293,6 +308,28 @@ bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
   return true;
 }
 
+bool sweepMeets(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
+                double distance, const std::vector<std::vector<Eigen::Vector2d>>& others)
+{
+  if (footprint.empty() || !(distance > 0.0) || others.empty())
+  {
+    return false;
+  }
+  const int steps = std::max(1, static_cast<int>(std::ceil(distance / (0.5 * grid.resolution))));
+  std::vector<Eigen::Vector2d> moved(footprint.size());
+  for (int k = 0; k <= steps; ++k)
+  {
+    const Eigen::Vector2d shift = direction * (distance * k / steps);
+    std::transform(footprint.begin(), footprint.end(), moved.begin(),
+                   [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
+    if (std::any_of(others.begin(), others.end(), [&moved](const auto& other) { return convexMeet(moved, other); }))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)
@@ -301,36 +338,24 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
   {
     return false;
   }
-  if (!sweepClear(grid, footprint, direction, distance, margin))
-  {
-    return true;
-  }
-  // Convex footprints: at each half-cell step of the push, a vertex of one inside the other means they meet.
-  const int steps = std::max(1, static_cast<int>(std::ceil(distance / (0.5 * grid.resolution))));
-  const auto inside = [](const std::vector<Eigen::Vector2d>& polygon)
-  { return [&polygon](const Eigen::Vector2d& v) { return distanceToPolygon(v, polygon) == 0.0; }; };
-  std::vector<Eigen::Vector2d> moved(footprint.size());
-  for (int k = 0; k <= steps; ++k)
-  {
-    const Eigen::Vector2d shift = direction * (distance * k / steps);
-    std::transform(footprint.begin(), footprint.end(), moved.begin(),
-                   [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
-    for (const auto& other : others)
-    {
-      if (!other.empty() && (std::any_of(other.begin(), other.end(), inside(moved)) ||
-                             std::any_of(moved.begin(), moved.end(), inside(other))))
-      {
-        return true;
-      }
-    }
-  }
-  return false;
+  return !sweepClear(grid, footprint, direction, distance, margin) ||
+         sweepMeets(grid, footprint, direction, distance, others);
 }
 
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
+                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed,
+                   const std::vector<std::vector<Eigen::Vector2d>>& others)
 {
+  // Neighbours the footprint overlaps already (perceived hulls of touching objects) tell no direction apart.
+  std::vector<std::vector<Eigen::Vector2d>> apart;
+  std::copy_if(others.begin(), others.end(), std::back_inserter(apart),
+               [&footprint](const std::vector<Eigen::Vector2d>& o) { return !convexMeet(footprint, o); });
+  const auto clearOf = [&](const Eigen::Vector2d& face)
+  {
+    return sweepClear(grid, footprint, face, sweep_distance, margin) &&
+           !sweepMeets(grid, footprint, face, sweep_distance, apart);
+  };
   const auto excluded = [&jammed](const Eigen::Vector2d& v)
   { return std::any_of(jammed.begin(), jammed.end(), [&v](const Eigen::Vector2d& j) { return v.dot(j) > kCos45; }); };
   bool inside = false, done = false;
@@ -401,33 +426,37 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
     std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     // The best-aligned face whose push does not drive the object into another obstacle; the best-aligned
     // one when every push jams.
-    const auto clear =
-        std::find_if(faces.begin(), faces.end(),
-                     [&](const auto& f) { return sweepClear(grid, footprint, f.second, sweep_distance, margin); });
+    const auto clear = std::find_if(faces.begin(), faces.end(), [&](const auto& f) { return clearOf(f.second); });
     if (clear != faces.end())
     {
       d = clear->second;
     }
-    else if (excluded(d) || (sweep_distance > 0.0 && !sweepClear(grid, footprint, d, sweep_distance, margin)))
+    else if (excluded(d) || (sweep_distance > 0.0 && !clearOf(d)))
     {
       // Neither a face near the crossing nor the crossing itself pushes clear (a diagonal approach
-      // would drive the object into its neighbour, or it jammed that way before): the best-aligned
-      // face within 90 degrees that does, else the best-aligned one not jammed.
+      // would drive the object into its neighbour, or it jammed that way before): of the faces within
+      // 100 degrees that do, the one with the most room ahead (not the wall right beside the object),
+      // the best aligned among equals; else the best-aligned one within 90 degrees not jammed.
       Eigen::Vector2d best = faces.empty() ? d : faces.front().second;
-      double best_clear = -kInf, best_any = -kInf;
+      double best_room = -kInf, best_clear = -kInf, best_any = -kInf;
       for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
       {
         const double dot = face.dot(along);
-        if (dot <= 0.0 || excluded(face))
+        if (dot <= kCos100 || excluded(face))
         {
           continue;
         }
-        if (dot > best_clear && sweepClear(grid, footprint, face, sweep_distance, margin))
+        if (clearOf(face))
         {
-          best = face;
-          best_clear = dot;
+          const double room = pushRoom(grid, footprint, face, 2.0 * sweep_distance, apart);
+          if (room > best_room + 1e-9 || (room > best_room - 1e-9 && dot > best_clear))
+          {
+            best = face;
+            best_room = room;
+            best_clear = dot;
+          }
         }
-        else if (!std::isfinite(best_clear) && dot > best_any)
+        else if (!std::isfinite(best_clear) && dot > 0.0 && dot > best_any)
         {
           best = face;
           best_any = dot;
@@ -442,6 +471,24 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
   }
   *direction = d;
   return true;
+}
+
+double pushRoom(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
+                double max_distance, const std::vector<std::vector<Eigen::Vector2d>>& others)
+{
+  constexpr int kSteps = 10;
+  double room = 0.0;
+  for (int k = 1; k <= kSteps; ++k)
+  {
+    const double distance = max_distance * k / kSteps;
+    if (!sweepClear(grid, footprint, direction, distance, 0.0) ||
+        sweepMeets(grid, footprint, direction, distance, others))
+    {
+      break;
+    }
+    room = distance;
+  }
+  return room;
 }
 
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction)

@@ -511,18 +511,23 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   return true;
 }
 
-bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
+std::vector<std::vector<Eigen::Vector2d>> PlannerRos::otherFootprints(uint32_t id) const
 {
   std::vector<std::vector<Eigen::Vector2d>> others;
   for (const auto& o : objects_)
   {
-    if (o.id != object.id)
+    if (o.id != id)
     {
       others.push_back(fromMsg(o).footprint);
     }
   }
+  return others;
+}
+
+bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
+{
   return pushBlocked(grid_, fromMsg(object).footprint, heading, config_.node.push_block_distance,
-                     config_.grid.footprint_margin, others);
+                     config_.grid.footprint_margin, otherFootprints(object.id));
 }
 
 const swipebot_msgs::SemanticObject* PlannerRos::findObject(uint32_t id) const
@@ -546,7 +551,8 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   {
     Eigen::Vector2d direction;
     if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction,
-                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)))
+                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id),
+                       otherFootprints(id)))
     {
       return;
     }
@@ -595,17 +601,20 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
 void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead)
 {
   // Pushed push_redirect_distance along `ahead` and the plan still goes through it: the push drives it ahead of
-  // the robot instead of out of the way. Push it another way if another face within 90 degrees of the plan
-  // pushes clear; otherwise carry on (the next check comes after as far again).
+  // the robot instead of out of the way. Push it another way if another face (the side with more room) pushes
+  // clear and has push_jam_distance of room (not the wall right beside it); otherwise carry on (the next check
+  // comes after as far again).
   const MovableObject movable = fromMsg(object);
   std::vector<Eigen::Vector2d> excluded = jams_.jammed(object.id);
   excluded.push_back(ahead);
   Eigen::Vector2d other;
   const NodeParams& n = config_.node;
+  const auto others = otherFootprints(object.id);
   if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
-                     config_.grid.footprint_margin, excluded) ||
+                     config_.grid.footprint_margin, excluded, others) ||
       other.dot(ahead) > std::cos(M_PI / 4.0) ||
-      !sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin))
+      !sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin) ||
+      pushRoom(grid_, movable.footprint, other, 2.0 * n.push_sweep_distance, others) < n.push_jam_distance)
   {
     return;
   }

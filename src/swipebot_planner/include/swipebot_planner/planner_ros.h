@@ -103,6 +103,8 @@ private:
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
+  /** Footprints of the tracked objects other than id (pushDirection, pushBlocked, pushRoom). */
+  std::vector<std::vector<Eigen::Vector2d>> otherFootprints(uint32_t id) const;
   /** A stalled push of object by the robot facing heading (unit): an obstacle within push_block_distance ahead of
    *  the object along heading (pushBlocked: lethal cells, other tracked objects) held it. */
   bool heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
