@@ -73,6 +73,9 @@ def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
         "--baseline", run["baseline"], "--port", "0", "--timeout", str(timeout), "--out", run_dir,
     ]  # fmt: skip
     os.makedirs(run_dir, exist_ok=True)
+    record_path = os.path.join(run_dir, "run.json")
+    if os.path.exists(record_path):
+        os.remove(record_path)  # an earlier batch's record must not stand in for a run that dies unrecorded
     with open(os.path.join(run_dir, "bringup.log"), "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
         try:
@@ -82,7 +85,6 @@ def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
         except BaseException:  # Ctrl-C / SIGTERM of evaluate: the run's nodes go down with it
             stop_run(proc)
             raise
-    record_path = os.path.join(run_dir, "run.json")
     if os.path.exists(record_path):
         with open(record_path) as f:
             record = ev.RunRecord.from_dict(json.load(f))

@@ -11,20 +11,39 @@ from matplotlib.patches import Polygon  # noqa: E402
 from swipebot_bringup import evaluation as ev  # noqa: E402
 
 
+def plot_bounds(record: ev.RunRecord, scenario, margin: float = 0.4) -> tuple[float, float, float, float]:
+    """(x_min, x_max, y_min, y_max) of what the picture shows: the walls' corners, the objects at start and
+    end, the trajectory, start and goal, plus margin (m). Tighter than the scenario's floor extent, which
+    pads each wall by its length in every direction."""
+    points = [(scenario.robot_start.x, scenario.robot_start.y), (scenario.goal.x, scenario.goal.y)]
+    for wall in scenario.all_walls():
+        points += ev.wall_polygon(wall)
+    for spec in scenario.objects:
+        points += list(spec.footprint())
+    for end in record.objects_end.values():
+        points += list(end.footprint or [])
+    points += [(p[1], p[2]) for p in record.trajectory]
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
+
+
 def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = None) -> None:
     """Writes a PNG: costmap (grey: free white … lethal black, unknown light blue), walls,
-    objects at start (dashed) and end (solid, pushed ones filled), the trajectory, start and goal."""
-    fig, ax = plt.subplots(figsize=(10, 5), dpi=110)
+    objects at start (dashed) and end (solid, pushed ones filled), the trajectory, start and goal,
+    framed to what it shows (plot_bounds)."""
+    x0, x1, y0, y1 = plot_bounds(record, scenario)
+    height = min(8.0, max(3.0, 10.0 * (y1 - y0) / max(x1 - x0, 1e-6) + 1.2))  # inches: title, axis labels
+    fig, ax = plt.subplots(figsize=(10, height), dpi=110)
     if costmap is not None:
         data = costmap["data"].astype(float)
         res = float(costmap["resolution"])
-        x0, y0 = float(costmap["origin_x"]), float(costmap["origin_y"])
+        ox, oy = float(costmap["origin_x"]), float(costmap["origin_y"])
         h, w = data.shape
         shown = data.copy()
         shown[data < 0] = float("nan")
         cmap = plt.get_cmap("Greys").copy()
         cmap.set_bad("#dde8f0")
-        ax.imshow(shown, origin="lower", extent=(x0, x0 + w * res, y0, y0 + h * res), cmap=cmap, vmin=0, vmax=100)
+        ax.imshow(shown, origin="lower", extent=(ox, ox + w * res, oy, oy + h * res), cmap=cmap, vmin=0, vmax=100)
     for wall in scenario.all_walls():
         ax.add_patch(Polygon(ev.wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
     pushed = set(ev.pushed_objects(record.objects_start, record.objects_end))
@@ -38,7 +57,10 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
                 Polygon(end.footprint, closed=True, fill=spec.name in pushed, fc=col, ec=col, alpha=0.7, lw=1.5)
             )
         label = "%s (%.0f kg)" % (spec.name, spec.mass)
-        ax.annotate(label, (spec.pose.x, spec.pose.y), fontsize=6, ha="center", va="center")
+        ax.annotate(
+            label, (spec.pose.x, spec.pose.y), fontsize=6, ha="center", va="center",
+            bbox={"fc": "white", "alpha": 0.7, "lw": 0, "pad": 0.5},
+        )  # fmt: skip
     if record.trajectory:
         xs = [p[1] for p in record.trajectory]
         ys = [p[2] for p in record.trajectory]
@@ -59,13 +81,12 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
         ),
         fontsize=8,
     )
-    x0, x1, y0, y1 = scenario.extent(margin=0.5)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("x [m] (map)")
     ax.set_ylabel("y [m]")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)  # outside: the corridor fills the axes
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, bbox_inches="tight")  # equal aspect leaves bands above and below otherwise
     plt.close(fig)

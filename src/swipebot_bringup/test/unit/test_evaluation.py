@@ -86,3 +86,49 @@ def test_summary_and_table():
     assert "| paper_1 | oracle | SwipeBot | 2 | 50 % | — |" in table
     solvable = [ev.metrics(record(solvable=True)), ev.metrics(record(seed=1, success=False, solvable=True))]
     assert ev.summarize(solvable)[0]["success_rate_solvable"] == 0.5
+
+
+def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
+    # The scenario's floor extent pads each wall by its length in every direction (a 7.6 m corridor gets
+    # about 8 m of empty floor above and below it); the picture frames walls, objects and trajectory only.
+    import matplotlib.image
+
+    from swipebot_bringup import plots
+    from swipebot_sim.scenario import load_scenario
+
+    scenario = load_scenario("paper_1")
+    rec = record(trajectory=[(0.0, 0.0, 0.0, 0.0), (10.0, 3.0, 0.4, 0.0)])
+    x0, x1, y0, y1 = plots.plot_bounds(rec, scenario, margin=0.4)
+    floor = scenario.extent(margin=0.5)
+    assert (x1 - x0) == pytest.approx(scenario.corridor.length + 2 * 0.4, abs=0.3)
+    assert (y1 - y0) < 0.5 * (floor[3] - floor[2])
+    assert y0 <= -0.5 * scenario.corridor.width and y1 >= 0.5 * scenario.corridor.width
+    path = tmp_path / "run.png"
+    plots.plot_run(rec, scenario, str(path))
+    height, width = matplotlib.image.imread(str(path)).shape[:2]
+    assert width > 2.5 * height  # a 7.6 m x 2.2 m corridor, not a square of empty floor
+
+
+def test_a_run_that_dies_unrecorded_is_not_read_from_an_earlier_batch(tmp_path, monkeypatch):
+    # evaluate --out into a folder of an earlier batch: a run whose bringup dies before recording must fail,
+    # not report the earlier run's success from the run.json left there.
+    import json
+
+    from swipebot_bringup import batch
+
+    run = {"name": "paper_1-oracle-s0", "scenario": "paper_1", "seed": 0, "perception": "oracle", "baseline": "none"}
+    run_dir = tmp_path / "runs" / run["name"]
+    run_dir.mkdir(parents=True)
+    (run_dir / "run.json").write_text(json.dumps(record(success=True).to_dict()))
+
+    class DiesAtOnce:
+        def __init__(self, cmd, **kwargs):
+            pass
+
+        def wait(self, timeout=None):
+            return 3
+
+    monkeypatch.setattr(batch.subprocess, "Popen", DiesAtOnce)
+    m = batch.run_one(run, str(tmp_path), 10.0)
+    assert not m.success
+    assert "code 3" in m.reason
