@@ -12,8 +12,8 @@ namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCos45 = 0.70710678118654752;  // a push within 45 degrees of a jammed one is that push
-constexpr double kCos100 =
-    -0.17364817766693033;  // faces within 100 degrees of the crossing: a side push of a straight one
+// Faces within 100 degrees of the crossing are candidates for a side push (square to a straight crossing).
+constexpr double kCos100 = -0.17364817766693033;
 
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
