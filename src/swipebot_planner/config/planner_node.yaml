@@ -83,8 +83,9 @@ stuck_timeout: 8.0              # s: following, approaching or pushing without m
                                 #   back off and replan (while pushing it is a stall of the object, reported)
 oscillation_timeout: 20.0       # s: following or approaching without getting oscillation_distance away from where
 oscillation_distance: 0.5       #   m the robot was this long ago (through back-offs and replans) is oscillating
-                                #   (move_base's pair): back off; approaching a pre-push pose, push that object
-                                #   another way (a jam), after push_max_jams report it too heavy. 0 s = off
+                                #   (move_base's pair): back off; approaching a pre-push pose whose direction was
+                                #   chosen this long ago, push that object another way (a jam), after
+                                #   push_max_jams report it too heavy. 0 s = off
 back_off_distance: 0.4          # m reversed after an aborted push, then replan
 back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached

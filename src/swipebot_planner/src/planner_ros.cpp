@@ -321,6 +321,7 @@ void PlannerRos::goalCallback()
   supervisor_.reset();
   planner_.invalidate();
   push_dirs_.clear();
+  latched_since_.clear();
   lined_up_.clear();
   jams_.reset();
   force_replan_ = true;
@@ -557,6 +558,11 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
       return;
     }
     push_dirs_[id] = direction;
+    const auto latched = latched_since_.find(id);
+    if (latched == latched_since_.end() || latched->second.direction.dot(direction) <= std::cos(M_PI / 4.0))
+    {
+      latched_since_[id] = { direction, ros::Time::now() };
+    }
     ROS_INFO("planner: lining up behind object %u, push direction (%.2f, %.2f)", id, direction.x(), direction.y());
   }
   const PushLine line = pushLine(movable.footprint, push_dirs_[id]);
@@ -735,10 +741,12 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
   }
-  else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object))
+  else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object) &&
+           (now - latched_since_[decision_.pushed_object].since).toSec() >= config_.supervisor.oscillation_timeout)
   {
-    // Dithering on the way to the pre-push pose of this push: that way in is not there. Another direction,
-    // while jams are left; then nothing can push it from here and it is reported like a too-heavy one.
+    // Dithering on the way to the pre-push pose of this push for all the oscillation window: that way in is not
+    // there. Another direction, while jams are left; then nothing can push it from here and it is reported like a
+    // too-heavy one. (Dithering that began before this direction was chosen is a plain back-off.)
     const uint32_t id = decision_.pushed_object;
     stalled = findObject(id);
     if (jams_.blocked(id, push_dirs_[id]))

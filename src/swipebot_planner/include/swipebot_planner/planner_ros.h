@@ -136,6 +136,12 @@ private:
   AStarPlanner planner_;
   AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
+  struct LatchedSince
+  {
+    Eigen::Vector2d direction;  // unit
+    ros::Time since;            // first latched (again within 45 degrees of it after back-offs since)
+  };
+  std::map<uint32_t, LatchedSince> latched_since_;  // how long the robot has tried this way in (oscillation)
   JamMemory jams_;                                 // stalled pushes of objects that had moved: push another way
   std::set<uint32_t> lined_up_;                    // objects the robot is lined up behind (hysteresis)
   PurePursuit pursuit_;
