@@ -142,8 +142,8 @@ private:
     ros::Time since;            // first latched (again within 45 degrees of it after back-offs since)
   };
   std::map<uint32_t, LatchedSince> latched_since_;  // how long the robot has tried this way in (oscillation)
-  JamMemory jams_;                                 // stalled pushes of objects that had moved: push another way
-  std::set<uint32_t> lined_up_;                    // objects the robot is lined up behind (hysteresis)
+  JamMemory jams_;                                  // stalled pushes of objects that had moved: push another way
+  std::set<uint32_t> lined_up_;                     // objects the robot is lined up behind (hysteresis)
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
 
