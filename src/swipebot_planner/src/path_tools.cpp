@@ -12,8 +12,6 @@ namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCos45 = 0.70710678118654752;  // a push within 45 degrees of a jammed one is that push
-// Faces within 100 degrees of the crossing are candidates for a side push (square to a straight crossing).
-constexpr double kCos100 = -0.17364817766693033;
 
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
@@ -344,18 +342,8 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
 
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed,
-                   const std::vector<std::vector<Eigen::Vector2d>>& others)
+                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
 {
-  // Neighbours the footprint overlaps already (perceived hulls of touching objects) tell no direction apart.
-  std::vector<std::vector<Eigen::Vector2d>> apart;
-  std::copy_if(others.begin(), others.end(), std::back_inserter(apart),
-               [&footprint](const std::vector<Eigen::Vector2d>& o) { return !convexMeet(footprint, o); });
-  const auto clearOf = [&](const Eigen::Vector2d& face)
-  {
-    return sweepClear(grid, footprint, face, sweep_distance, margin) &&
-           !sweepMeets(grid, footprint, face, sweep_distance, apart);
-  };
   const auto excluded = [&jammed](const Eigen::Vector2d& v)
   { return std::any_of(jammed.begin(), jammed.end(), [&v](const Eigen::Vector2d& j) { return v.dot(j) > kCos45; }); };
   bool inside = false, done = false;
@@ -426,37 +414,33 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
     std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     // The best-aligned face whose push does not drive the object into another obstacle; the best-aligned
     // one when every push jams.
-    const auto clear = std::find_if(faces.begin(), faces.end(), [&](const auto& f) { return clearOf(f.second); });
+    const auto clear =
+        std::find_if(faces.begin(), faces.end(),
+                     [&](const auto& f) { return sweepClear(grid, footprint, f.second, sweep_distance, margin); });
     if (clear != faces.end())
     {
       d = clear->second;
     }
-    else if (excluded(d) || (sweep_distance > 0.0 && !clearOf(d)))
+    else if (excluded(d) || (sweep_distance > 0.0 && !sweepClear(grid, footprint, d, sweep_distance, margin)))
     {
       // Neither a face near the crossing nor the crossing itself pushes clear (a diagonal approach
-      // would drive the object into its neighbour, or it jammed that way before): of the faces within
-      // 100 degrees that do, the one with the most room ahead (not the wall right beside the object),
-      // the best aligned among equals; else the best-aligned one within 90 degrees not jammed.
+      // would drive the object into its neighbour, or it jammed that way before): the best-aligned
+      // face within 90 degrees that does, else the best-aligned one not jammed.
       Eigen::Vector2d best = faces.empty() ? d : faces.front().second;
-      double best_room = -kInf, best_clear = -kInf, best_any = -kInf;
+      double best_clear = -kInf, best_any = -kInf;
       for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
       {
         const double dot = face.dot(along);
-        if (dot <= kCos100 || excluded(face))
+        if (dot <= 0.0 || excluded(face))
         {
           continue;
         }
-        if (clearOf(face))
+        if (dot > best_clear && sweepClear(grid, footprint, face, sweep_distance, margin))
         {
-          const double room = pushRoom(grid, footprint, face, 2.0 * sweep_distance, apart);
-          if (room > best_room + 1e-9 || (room > best_room - 1e-9 && dot > best_clear))
-          {
-            best = face;
-            best_room = room;
-            best_clear = dot;
-          }
+          best = face;
+          best_clear = dot;
         }
-        else if (!std::isfinite(best_clear) && dot > 0.0 && dot > best_any)
+        else if (!std::isfinite(best_clear) && dot > best_any)
         {
           best = face;
           best_any = dot;
@@ -489,6 +473,23 @@ double pushRoom(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
     room = distance;
   }
   return room;
+}
+
+Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
+                            const Eigen::Vector2d& direction, double max_distance,
+                            const std::vector<std::vector<Eigen::Vector2d>>& others,
+                            const std::vector<Eigen::Vector2d>& jammed)
+{
+  const Eigen::Vector2d opposite = -direction;
+  if (std::any_of(jammed.begin(), jammed.end(),
+                  [&opposite](const Eigen::Vector2d& j) { return opposite.dot(j) > kCos45; }))
+  {
+    return direction;
+  }
+  return pushRoom(grid, footprint, opposite, max_distance, others) >
+                 pushRoom(grid, footprint, direction, max_distance, others)
+             ? opposite
+             : direction;
 }
 
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction)

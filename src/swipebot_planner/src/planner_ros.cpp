@@ -552,8 +552,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   {
     Eigen::Vector2d direction;
     if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction,
-                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id),
-                       otherFootprints(id)))
+                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)))
     {
       return;
     }
@@ -615,12 +614,22 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   excluded.push_back(ahead);
   Eigen::Vector2d other;
   const NodeParams& n = config_.node;
-  const auto others = otherFootprints(object.id);
   if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
-                     config_.grid.footprint_margin, excluded, others) ||
-      other.dot(ahead) > std::cos(M_PI / 4.0) ||
-      !sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin) ||
-      pushRoom(grid_, movable.footprint, other, 2.0 * n.push_sweep_distance, others) < n.push_jam_distance)
+                     config_.grid.footprint_margin, excluded) ||
+      other.dot(ahead) > std::cos(M_PI / 4.0))
+  {
+    return;
+  }
+  // pushDirection leans to the side the plan leans to; a sideways push goes to the side with room (not the wall or
+  // another object right beside it), and needs push_jam_distance of it.
+  const auto others = otherFootprints(object.id);
+  const double reach = 2.0 * n.push_sweep_distance;
+  if (other.dot(ahead) >= -std::cos(M_PI / 4.0))  // a side face: its opposite is the other side
+  {
+    other = roomierSide(grid_, movable.footprint, other, reach, others, excluded);
+  }
+  if (!sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin) ||
+      pushRoom(grid_, movable.footprint, other, reach, others) < n.push_jam_distance)
   {
     return;
   }

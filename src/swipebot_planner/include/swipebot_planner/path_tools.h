@@ -62,18 +62,15 @@ struct PushLine
  * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
  * snapped to the nearest face normal of the footprint's minimum-area bounding rectangle when within snap_angle
  * (rad): pushing square onto a face keeps a box from turning. Among the faces within snap_angle the best aligned
- * whose push over sweep_distance (m) stays clear (sweepClear, margin m, and meets none of others: other objects'
- * footprints, movable ones not lethal in the raw costmap; those it overlaps already do not count) wins; when none does
- * and the crossing itself does not push clear either, the face within 100 degrees that does with the most room ahead of
- * it (pushRoom up to twice sweep_distance; a diagonal approach must not drive the object into its neighbour, a sideways
- * push not into the wall beside it), the best aligned among equals. Directions within 45 degrees of a jammed one (unit
- * vectors: pushes of this object that stalled after it had moved, JamMemory) are never chosen while another face within
- * 90 degrees of the crossing is left. False when the path does not cross.
+ * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins; when none does and the crossing
+ * itself does not push clear either, the best-aligned face within 90 degrees that does (a diagonal approach must
+ * not drive the object into its neighbour). Directions within 45 degrees of a jammed one (unit vectors: pushes
+ * of this object that stalled after it had moved, JamMemory) are never chosen while another face within 90 degrees
+ * of the crossing is left. False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance = 0.0, double margin = 0.1, const std::vector<Eigen::Vector2d>& jammed = {},
-                   const std::vector<std::vector<Eigen::Vector2d>>& others = {});
+                   double sweep_distance = 0.0, double margin = 0.1, const std::vector<Eigen::Vector2d>& jammed = {});
 
 /**
  * True when the footprint pushed sweep distance (m) along direction covers no lethal cell of the raw costmap
@@ -108,6 +105,16 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
  */
 double pushRoom(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
                 double max_distance, const std::vector<std::vector<Eigen::Vector2d>>& others = {});
+
+/**
+ * Of direction (unit) and its opposite, the one with more room (pushRoom up to max_distance, meeting none of others):
+ * a sideways push goes into the open corridor, not into the wall or the object right beside it. direction when the
+ * opposite is within 45 degrees of a jammed one, or has no more room.
+ */
+Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
+                            const Eigen::Vector2d& direction, double max_distance,
+                            const std::vector<std::vector<Eigen::Vector2d>>& others,
+                            const std::vector<Eigen::Vector2d>& jammed = {});
 
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);

@@ -513,9 +513,10 @@ TEST(PathTools, AnObstacleRightAheadBlocksAPush)
 TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
 {
   // The costmap's walls are one lethal row (inflated, free beyond). A box 0.04 m above the bottom wall row has
-  // been pushed along the corridor (+x jammed, the redirect); the plan leans a little towards the wall. Within
-  // footprint_margin the wall row is forgiven by sweepClear (perceived hulls take in wall points), so both
-  // sides sweep clear; pushRoom sees the wall, and the push goes up, into the open corridor.
+  // been pushed along the corridor (+x jammed, the redirect); the plan leans a little towards the wall, so
+  // pushDirection picks the face towards it. Within footprint_margin the wall row is forgiven by sweepClear
+  // (perceived hulls take in wall points), so both sides sweep clear; pushRoom sees the wall, and roomierSide
+  // sends the push up, into the open corridor.
   CostGrid costs = corridor();
   for (int y = 0; y < costs.height; ++y)
   {
@@ -539,33 +540,33 @@ TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
   Eigen::Vector2d d;
   const std::vector<Eigen::Vector2d> ahead = { Eigen::Vector2d(1.0, 0.0) };
   ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d, 0.5, 0.1, ahead));
-  EXPECT_NEAR(d.y(), 1.0, 1e-9) << d.transpose();
+  EXPECT_NEAR(d.y(), -1.0, 1e-9) << "control: the side the plan leans to";
+  EXPECT_NEAR(roomierSide(grid, b.footprint, d, 1.0, {}).y(), 1.0, 1e-9);
+  EXPECT_NEAR(roomierSide(grid, b.footprint, up, 1.0, {}).y(), 1.0, 1e-9) << "up has the room already";
+  EXPECT_NEAR(roomierSide(grid, b.footprint, d, 1.0, {}, { up }).y(), -1.0, 1e-9) << "up jammed";
 }
 
-TEST(PathTools, APushDoesNotDriveTheObjectIntoAMovableNeighbour)
+TEST(PathTools, PushRoomStopsAtAMovableNeighbourTheCostmapDoesNotShow)
 {
-  // A box in the lower half of the corridor, crossed straight along +x, with a second movable box 0.2 m ahead:
-  // movable objects are not lethal in the raw costmap, so only their footprints show that pushing +x drives
-  // one box into the other (twice the load). The push goes sideways, to the side with more room (+y).
+  // A box in the lower half of the corridor with a second movable box 0.2 m ahead (+x) and a third 0.15 m above
+  // it: movable objects are not lethal in the raw costmap, so only their footprints show how far the box can go.
   CostGrid costs = corridor();
   const MovableObject b = box(5, 2.8, 0.5, 3.2, 0.9, 2.0);
   const MovableObject ahead = box(6, 3.4, 0.45, 3.8, 0.95, 2.0);
   const MovableObject touching = box(7, 3.15, 0.5, 3.6, 0.9, 2.0);
   const SearchGrid grid = buildSearchGrid(costs, { b, ahead }, {}, SearchGridParams());
-  const Path path = { { 1.5, 0.7 }, { 5.5, 0.7 } };
   const Eigen::Vector2d right(1.0, 0.0);
   EXPECT_TRUE(sweepMeets(grid, b.footprint, right, 0.5, { ahead.footprint }));
   EXPECT_FALSE(sweepMeets(grid, b.footprint, right, 0.15, { ahead.footprint })) << "0.2 m away";
   EXPECT_FALSE(sweepMeets(grid, b.footprint, Eigen::Vector2d(0.0, 1.0), 0.5, { ahead.footprint }));
   EXPECT_NEAR(pushRoom(grid, b.footprint, right, 1.0, { ahead.footprint }), 0.1, 1e-9);
-  Eigen::Vector2d d;
-  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d, 0.5, 0.1));
-  EXPECT_NEAR(d.x(), 1.0, 1e-9) << "control: without the neighbour's footprint, straight on";
-  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d, 0.5, 0.1, {}, { ahead.footprint }));
-  EXPECT_NEAR(d.y(), 1.0, 1e-9) << d.transpose();
-  // A neighbour whose perceived hull overlaps the box already tells no direction apart: straight on.
-  ASSERT_TRUE(pushDirection(grid, path, 5, b.footprint, 0.5, &d, 0.5, 0.1, {}, { touching.footprint }));
-  EXPECT_NEAR(d.x(), 1.0, 1e-9) << d.transpose();
+  const MovableObject above = box(8, 2.8, 1.05, 3.2, 1.4, 2.0);
+  const Eigen::Vector2d up(0.0, 1.0), down(0.0, -1.0);
+  EXPECT_NEAR(pushRoom(grid, b.footprint, up, 1.0, { above.footprint }), 0.1, 1e-9);
+  EXPECT_NEAR(roomierSide(grid, b.footprint, up, 1.0, { above.footprint }).y(), -1.0, 1e-9)
+      << "0.2 m down to the wall row beats 0.1 m up to the neighbour";
+  EXPECT_NEAR(roomierSide(grid, b.footprint, down, 1.0, {}).y(), 1.0, 1e-9) << "control: no neighbour above";
+  EXPECT_TRUE(sweepMeets(grid, b.footprint, right, 0.05, { touching.footprint })) << "overlapping already";
 }
 
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
