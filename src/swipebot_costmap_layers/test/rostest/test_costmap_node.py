@@ -171,7 +171,14 @@ class TestCostmapNode(unittest.TestCase):
 
     def test_1_layers_and_objects(self):
         layers = ("static", "movable", "action_cost")
-        s = self.wait_for(lambda s: self.box_seen(s) and all(k in s for k in layers), "layers")
+        # The cloud and the scan arrive on their own topics: wait for a costmap that has both (the box seen,
+        # the wall's LIDAR hits marked), not just the first one with the box.
+        s = self.wait_for(
+            lambda s: (
+                self.box_seen(s) and all(k in s for k in layers) and cell(s["combined"], WALL_X + 0.01, 0.5) == 100
+            ),
+            "layers, the box and the wall's LIDAR hits",
+        )
         obj = s["objects"].objects[0]
         self.assertEqual(s["objects"].header.frame_id, "map")
         self.assertEqual(obj.class_name, "box")
