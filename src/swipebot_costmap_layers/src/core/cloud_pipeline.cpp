@@ -228,6 +228,10 @@ void CloudPipelineParams::validate() const
   {
     fail("max_range must be > 0");
   }
+  if (!(min_object_range >= 0.0 && min_object_range < max_range))
+  {
+    fail("min_object_range must be in [0, max_range)");
+  }
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
   {
     fail("min_confidence must be in [0, 1]");
@@ -361,6 +365,7 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
   const float z_lo = static_cast<float>(params_.min_obstacle_height);
   const float z_hi = static_cast<float>(params_.max_obstacle_height);
   const float range2 = static_cast<float>(params_.max_range * params_.max_range);
+  const float near2 = static_cast<float>(params_.min_object_range * params_.min_object_range);
   const float min_conf = static_cast<float>(params_.min_confidence);
   const float inv_res = static_cast<float>(1.0 / grid.resolution());
   const float ox = static_cast<float>(grid.originX());
@@ -387,7 +392,8 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
       ++stats.unknown_label;
       continue;
     }
-    if (x * x + y * y + z * z > range2)
+    const float d2 = x * x + y * y + z * z;
+    if (d2 > range2)
     {
       continue;
     }
@@ -411,6 +417,11 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
     }
     if (mz > z_hi || kind != kKindObject)
     {
+      continue;
+    }
+    if (d2 < near2)
+    {
+      ++stats.too_close;
       continue;
     }
     if (cloud.confidence_offset >= 0)

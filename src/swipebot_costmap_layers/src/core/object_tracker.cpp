@@ -273,6 +273,43 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     }
   }
 
+  // The tracked analogue of mergeMislabelledParts: a small cluster of another class whose centroid
+  // lies inside the camera hull of an object seen this frame is a mislabelled patch of it (close up
+  // the frame shows only the near face, so the patch on the top or far edge does not touch that
+  // face's cluster, but the object's tracked hull still holds it). Small: fewer than part_ratio of
+  // the voxels the object's own clusters have this frame. A real object beside it lies outside.
+  if (params_.part_ratio > 0.0)
+  {
+    std::vector<std::size_t> own_voxels(objects.size(), 0);
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+    {
+      if (match_of_cluster[c] >= 0)
+      {
+        own_voxels[match_of_cluster[c]] += clusters[c].num_voxels;
+      }
+    }
+    for (std::size_t o = 0; o < objects.size(); ++o)
+    {
+      for (const std::size_t part : extra_parts[o])
+      {
+        own_voxels[o] += clusters[part].num_voxels;
+      }
+    }
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+    {
+      for (std::size_t o = 0; o < objects.size() && match_of_cluster[c] == kUnmatched; ++o)
+      {
+        if (object_matched[o] && clusters[c].class_id != objects[o].class_id && objects[o].observed.size() >= 3 &&
+            static_cast<double>(clusters[c].num_voxels) < params_.part_ratio * static_cast<double>(own_voxels[o]) &&
+            pointInPolygon(objects[o].observed, clusters[c].centroid.x, clusters[c].centroid.y))
+        {
+          extra_parts[o].push_back(c);
+          match_of_cluster[c] = kPartOfMatched;
+        }
+      }
+    }
+  }
+
   std::vector<bool> remove(objects.size(), false);
   for (std::size_t c = 0; c < clusters.size(); ++c)
   {

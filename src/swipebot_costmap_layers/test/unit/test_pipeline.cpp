@@ -1,4 +1,5 @@
 // Cloud pipeline and tracker on synthetic labelled clouds (ROS-free).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -170,6 +171,34 @@ TEST(CloudPipeline, BadInputIsCountedNotFatal)
   EXPECT_NE(no_label.check().find("label"), std::string::npos);
   EXPECT_THROW(s.costmap.addCloud(no_label, to_map.cast<float>(), 2.0), std::invalid_argument);
   EXPECT_EQ(s.costmap.objects().size(), 1u);
+}
+
+TEST(CloudPipeline, ObjectLabelsOfACloseUpAreIgnored)
+{
+  // The robot touches the box (lining up, pushing): the camera, 0.5 m up, looks down onto its top
+  // from a few centimetres, where a network's labels are least reliable; a patch it calls "glass
+  // vase" there is not a fragile object. With min_object_range 0 the same view makes one.
+  const std::uint32_t vase = 4;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.6, -0.3, 2.0, 0.3, 0.45), box(1.64, -0.1, 1.8, 0.1, 0.47, vase) };
+  scene.robot_x = 1.34;
+  auto fragile = [](const SemanticCostmap& c)
+  {
+    return std::count_if(c.objects().begin(), c.objects().end(),
+                         [](const TrackedObject& o) { return o.state == kStateFragile; });
+  };
+  CostmapParams off;
+  off.cloud.min_object_range = 0.0;
+  test::Stack control(off);
+  CloudStats all;
+  control.see(scene, &all);
+  EXPECT_EQ(all.too_close, 0u);
+  ASSERT_EQ(fragile(control.costmap), 1) << "the view does show a vase patch";
+  test::Stack s;
+  CloudStats stats;
+  s.see(scene, &stats);
+  EXPECT_GT(stats.too_close, 0u);
+  EXPECT_EQ(fragile(s.costmap), 0);
 }
 
 TEST(Tracker, MovedTenCentimetresKeepsIdAndOldCellsClear)
@@ -372,6 +401,29 @@ TEST(Tracker, ABoxSeenInTwoPiecesStaysOneObject)
   // A box of the same class beside it (its centroid outside the tracked hull) is its own object.
   t.update({ rectCluster(2.2, -1.2, 2.8, -0.4), rectCluster(2.3, -0.3, 2.7, 0.3) });
   EXPECT_EQ(t.objects().size(), 2u);
+}
+
+TEST(Tracker, AMislabelledPatchInsideATrackedBoxSeenCloseUpIsPartOfTheBox)
+{
+  // Close up (lining up behind the box, pushing it) the camera sees the box's near face and a patch
+  // the network calls "glass vase" on its top, apart from the face's cluster but inside the box's
+  // tracked hull: a part of the box, not a fragile object (its keep-out would close the way).
+  const std::uint8_t vase = 4;
+  TrackerOnly t;
+  t.update({ rectCluster(2.2, -0.3, 2.6, 0.3) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  const std::uint32_t id = t.objects()[0].id;
+  t.update({ rectCluster(2.2, -0.3, 2.3, 0.3), rectCluster(2.45, -0.05, 2.5, 0.05, vase) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].id, id);
+  EXPECT_EQ(t.objects()[0].class_name, "box");
+  // A vase as large as the box's view, or one beside the box, is its own object.
+  t.update({ rectCluster(2.2, -0.3, 2.3, 0.3), rectCluster(2.35, -0.2, 2.55, 0.2, vase) });
+  EXPECT_EQ(t.objects().size(), 2u);
+  TrackerOnly beside;
+  beside.update({ rectCluster(2.2, -0.3, 2.6, 0.3) });
+  beside.update({ rectCluster(2.2, -0.3, 2.3, 0.3), rectCluster(2.45, 0.4, 2.5, 0.5, vase) });
+  EXPECT_EQ(beside.objects().size(), 2u);
 }
 
 TEST(Tracker, TwoTracksOfOneObjectMerge)

@@ -37,6 +37,14 @@ def get_args_parser():
     p.add_argument("--val-frac", type=float, default=0.1, help="fraction for the val split")
     p.add_argument("--test", action="store_true", help="everything goes to the test split")
     p.add_argument("--views-per-scene", type=int, default=8, help="scenes: renders per random corridor")
+    p.add_argument(
+        "--close-views",
+        type=float,
+        default=0.0,
+        metavar="FRACTION",
+        help="scenes: this fraction of the object views are close-ups, the robot up to 0.35 m off the object "
+        "(lining up behind it, pushing it); 0 = the renders of earlier versions",
+    )
     p.add_argument("--cutouts", default=None, help="composite: folder <class_name>/*.png RGBA (default: render)")
     p.add_argument("--backgrounds", default=None, help="composite: folder of background images (default: render)")
     p.add_argument("--cutouts-per-class", type=int, default=40, help="composite: renders per class")
@@ -74,12 +82,15 @@ def main(argv=None):
     writer = DatasetWriter(args.out, classes.num_classes, manifest)
     if args.generator == "scenes":
         seeds = set()
-        renders = synth.render_scenes(args.count, args.seed, size, args.views_per_scene, progress)
+        renders = synth.render_scenes(
+            args.count, args.seed, size, args.views_per_scene, progress, close_fraction=args.close_views
+        )
         for i, (scene_seed, rgb, depth, labels) in enumerate(renders):
             seeds.add(scene_seed)
             writer.add(i, split_of(scene_seed - args.seed, args.val_frac, args.test), rgb, labels, depth)
         writer.manifest["scene_seeds"] = [min(seeds), max(seeds)]
         writer.manifest["views_per_scene"] = args.views_per_scene
+        writer.manifest["close_views"] = args.close_views
     else:
         if args.cutouts:
             cutouts = synth.load_cutouts(args.cutouts, classes)

@@ -238,13 +238,41 @@ def _look_at_pose(rng, target_xy, corridor_half_width, dist_range=(0.5, 3.0), ya
     return target_xy[0] - 1.5, 0.0, 0.0
 
 
-def render_scenes(n: int, seed: int, size=(320, 240), views_per_scene: int = 8, progress=True, empty=False):
+ROBOT_RADIUS_M = 0.25  # swipebot_sim.robot.RobotParams.radius: the camera sits on its front
+
+
+def _close_pose(rng, obj, corridor_half_width, max_gap=0.35, yaw_noise_deg=10.0):
+    """A robot pose (x, y, yaw) facing ``obj`` (an ObjectSpec) from 0 to ``max_gap`` metres off its
+    surface: the view while lining up behind an object and while pushing it, which a pose
+    ``dist_range`` from the object's centre rarely gives. The distance to the surface along the
+    bearing is the footprint's support function (exact for convex footprints)."""
+    cx, cy = obj.pose.x, obj.pose.y
+    footprint = obj.footprint()
+    for _ in range(50):
+        bearing = rng.uniform(-0.6 * math.pi, 0.6 * math.pi) + (math.pi if rng.random() < 0.8 else 0.0)
+        ux, uy = math.cos(bearing), math.sin(bearing)
+        reach = max((px - cx) * ux + (py - cy) * uy for px, py in footprint)
+        d = reach + ROBOT_RADIUS_M + rng.uniform(0.0, max_gap)
+        x, y = cx + d * ux, cy + d * uy
+        if abs(y) < corridor_half_width - ROBOT_RADIUS_M:
+            yaw = math.atan2(cy - y, cx - x) + math.radians(rng.uniform(-yaw_noise_deg, yaw_noise_deg))
+            return x, y, yaw
+    return None
+
+
+def render_scenes(
+    n: int, seed: int, size=(320, 240), views_per_scene: int = 8, progress=True, empty=False, close_fraction=0.0
+):
     """Yield ``(scene_seed, rgb, depth_m, labels)`` robot-camera renders, deterministic by ``seed``.
 
     Scene k uses ``random_scenario(seed + k)``; each of its views gets its own appearance
     (``randomize_appearance``) and a robot pose looking at one of its objects (1 view in 10 at a
     random free pose). ``empty`` removes the objects: backgrounds for the compositor.
+    ``close_fraction`` of the object views are close-ups instead (``_close_pose``: the robot up to
+    0.35 m off the object's surface, as while pushing it); 0 gives the renders of earlier versions.
     """
+    if not 0.0 <= close_fraction <= 1.0:
+        raise ValueError(f"close_fraction must be in [0, 1], got {close_fraction}")
     from swipebot_sim.scenario import random_scenario
 
     bar = tqdm(total=n, desc="backgrounds" if empty else "scene renders", disable=not progress)
@@ -263,7 +291,8 @@ def render_scenes(n: int, seed: int, size=(320, 240), views_per_scene: int = 8, 
                 world.randomize_appearance(int(rng.integers(0, 2**31 - 1)))
                 if sc.objects and rng.random() > 0.1:
                     obj = sc.objects[int(rng.integers(0, len(sc.objects)))]
-                    x, y, yaw = _look_at_pose(rng, (obj.pose.x, obj.pose.y), half)
+                    close = _close_pose(rng, obj, half) if close_fraction and rng.random() < close_fraction else None
+                    x, y, yaw = close or _look_at_pose(rng, (obj.pose.x, obj.pose.y), half)
                 else:
                     x = rng.uniform(0.0, sc.goal.x + 1.0)
                     y = rng.uniform(-half + 0.4, half - 0.4)

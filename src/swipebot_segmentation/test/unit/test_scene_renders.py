@@ -1,0 +1,61 @@
+"""Scene renders from the robot camera: the close-up views (lining up behind an object, pushing it)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from swipebot_segmentation.synth import ROBOT_RADIUS_M, _close_pose, render_scenes
+
+
+def _distance_to_footprint(x, y, footprint):
+    """Distance from (x, y) to a convex polygon's boundary (0 inside)."""
+    best = math.inf
+    for (ax, ay), (bx, by) in zip(footprint, footprint[1:] + footprint[:1]):
+        dx, dy = bx - ax, by - ay
+        t = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+        best = min(best, math.hypot(x - ax - t * dx, y - ay - t * dy))
+    return best
+
+
+def test_a_close_pose_puts_the_robot_disc_just_off_the_object_facing_it():
+    from swipebot_sim.scenario import random_scenario
+
+    rng = np.random.default_rng(3)
+    checked = 0
+    for seed in range(6):
+        sc = random_scenario(seed=seed)
+        half = 0.5 * sc.corridor.width
+        for obj in sc.objects:
+            pose = _close_pose(rng, obj, half)
+            if pose is None:
+                continue
+            x, y, yaw = pose
+            # The disc clears the object (the support function is a lower bound of the distance); at
+            # most the 0.35 m gap and a corner's lateral offset away.
+            gap = _distance_to_footprint(x, y, list(obj.footprint())) - ROBOT_RADIUS_M
+            assert -1e-6 <= gap <= 0.5, f"{obj.name}: robot disc {gap:.3f} m off the surface"
+            bearing = math.atan2(obj.pose.y - y, obj.pose.x - x)
+            assert abs(math.remainder(yaw - bearing, 2 * math.pi)) <= math.radians(10) + 1e-9
+            assert abs(y) < half - ROBOT_RADIUS_M
+            checked += 1
+    assert checked > 10
+
+
+def test_close_views_are_close_and_zero_keeps_the_earlier_renders():
+    def renders(close):
+        return list(render_scenes(3, seed=11, size=(80, 60), views_per_scene=3, progress=False, close_fraction=close))
+
+    default = list(render_scenes(3, seed=11, size=(80, 60), views_per_scene=3, progress=False))
+    for (_, rgb_a, depth_a, lab_a), (_, rgb_b, depth_b, lab_b) in zip(default, renders(0.0)):
+        np.testing.assert_array_equal(rgb_a, rgb_b)
+        np.testing.assert_array_equal(lab_a, lab_b)
+    # Every close-up shows its object within 0.6 m of the camera (median of the object's pixels).
+    near = [float(np.median(d[lab > 0])) for _, _, d, lab in renders(1.0) if (lab > 0).any()]
+    assert len(near) >= 2
+    assert max(near) < 0.6, near
+
+
+def test_a_close_fraction_outside_zero_to_one_is_refused():
+    with pytest.raises(ValueError, match="close_fraction"):
+        next(render_scenes(1, seed=0, progress=False, close_fraction=1.5))
