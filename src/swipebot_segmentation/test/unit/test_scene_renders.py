@@ -11,7 +11,7 @@ from swipebot_segmentation.synth import ROBOT_RADIUS_M, _close_pose, render_scen
 def _distance_to_footprint(x, y, footprint):
     """Distance from (x, y) to a convex polygon's boundary (0 inside)."""
     best = math.inf
-    for (ax, ay), (bx, by) in zip(footprint, footprint[1:] + footprint[:1]):
+    for (ax, ay), (bx, by) in zip(footprint, footprint[1:] + footprint[:1], strict=True):
         dx, dy = bx - ax, by - ay
         t = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
         best = min(best, math.hypot(x - ax - t * dx, y - ay - t * dy))
@@ -47,7 +47,7 @@ def test_close_views_are_close_and_zero_keeps_the_earlier_renders():
         return list(render_scenes(3, seed=11, size=(80, 60), views_per_scene=3, progress=False, close_fraction=close))
 
     default = list(render_scenes(3, seed=11, size=(80, 60), views_per_scene=3, progress=False))
-    for (_, rgb_a, depth_a, lab_a), (_, rgb_b, depth_b, lab_b) in zip(default, renders(0.0)):
+    for (_, rgb_a, _, lab_a), (_, rgb_b, _, lab_b) in zip(default, renders(0.0), strict=True):
         np.testing.assert_array_equal(rgb_a, rgb_b)
         np.testing.assert_array_equal(lab_a, lab_b)
     # Every close-up shows its object within 0.6 m of the camera (median of the object's pixels).
