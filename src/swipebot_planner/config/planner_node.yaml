@@ -86,6 +86,9 @@ oscillation_distance: 0.5       #   m the robot was this long ago (through back-
                                 #   (move_base's pair): back off; approaching a pre-push pose whose direction was
                                 #   chosen this long ago, push that object another way (a jam), after
                                 #   push_max_jams report it too heavy. 0 s = off
+max_recoveries: 8               # back-offs while following or approaching (stuck, oscillating) with the robot never
+recovery_distance: 1.0          #   recovery_distance m from where the first was, and no push, before the goal is
+                                #   aborted "stuck: ..." (move_base's recoveries running out); 0 = never give up
 back_off_distance: 0.4          # m reversed after an aborted push, then replan
 back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached

@@ -13,6 +13,11 @@
 
 namespace swipebot_planner
 {
+namespace
+{
+constexpr double kCos45 = 0.70710678118654752;  // cos(45 degrees): "about the same direction" below
+}  // namespace
+
 std::string NodeParams::validate() const
 {
   if (global_frame.empty() || robot_frame.empty())
@@ -131,6 +136,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("stuck_timeout", s.stuck_timeout);
   get("oscillation_timeout", s.oscillation_timeout);
   get("oscillation_distance", s.oscillation_distance);
+  get("max_recoveries", s.max_recoveries);
+  get("recovery_distance", s.recovery_distance);
   get("back_off_distance", s.back_off_distance);
   get("back_off_speed", s.back_off_speed);
   get("back_off_timeout", s.back_off_timeout);
@@ -512,6 +519,12 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   return true;
 }
 
+double PlannerRos::latchedFor(uint32_t id, const ros::Time& now) const
+{
+  const auto latched = latched_since_.find(id);
+  return latched == latched_since_.end() ? -1.0 : (now - latched->second.since).toSec();
+}
+
 std::vector<std::vector<Eigen::Vector2d>> PlannerRos::otherFootprints(uint32_t id) const
 {
   std::vector<std::vector<Eigen::Vector2d>> others;
@@ -558,7 +571,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     }
     push_dirs_[id] = direction;
     const auto latched = latched_since_.find(id);
-    if (latched == latched_since_.end() || latched->second.direction.dot(direction) <= std::cos(M_PI / 4.0))
+    if (latched == latched_since_.end() || latched->second.direction.dot(direction) <= kCos45)
     {
       latched_since_[id] = { direction, ros::Time::now() };
     }
@@ -616,7 +629,7 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   const NodeParams& n = config_.node;
   if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
                      config_.grid.footprint_margin, excluded) ||
-      other.dot(ahead) > std::cos(M_PI / 4.0))
+      other.dot(ahead) > kCos45)
   {
     return;
   }
@@ -624,7 +637,7 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   // another object right beside it), and needs push_jam_distance of it.
   const auto others = otherFootprints(object.id);
   const double reach = 2.0 * n.push_sweep_distance;
-  if (other.dot(ahead) >= -std::cos(M_PI / 4.0))  // a side face: its opposite is the other side
+  if (other.dot(ahead) >= -kCos45)  // a side face: its opposite is the other side
   {
     other = roomierSide(grid_, movable.footprint, other, reach, others, excluded);
   }
@@ -751,7 +764,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
   }
   else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object) &&
-           (now - latched_since_[decision_.pushed_object].since).toSec() >= config_.supervisor.oscillation_timeout)
+           latchedFor(decision_.pushed_object, now) >= config_.supervisor.oscillation_timeout)
   {
     // Dithering on the way to the pre-push pose of this push for all the oscillation window: that way in is not
     // there. Another direction, while jams are left; then nothing can push it from here and it is reported like a
@@ -819,7 +832,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   if (decision_.mode == Mode::kFailed)
   {
-    finish(false, last_failure_.empty() ? "no path" : last_failure_);
+    finish(false, !decision_.reason.empty() ? decision_.reason : last_failure_.empty() ? "no path" : last_failure_);
     publishState(now, true);
     return;
   }

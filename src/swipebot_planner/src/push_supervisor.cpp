@@ -51,6 +51,10 @@ std::string SupervisorParams::validate() const
   {
     return "oscillation_timeout must be >= 0 (0 = off), oscillation_distance > 0";
   }
+  if (max_recoveries < 0 || !(recovery_distance > 0.0))
+  {
+    return "max_recoveries must be >= 0 (0 = never give up), recovery_distance > 0";
+  }
   if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
   {
     return "back_off_distance must be >= 0, back_off_speed and back_off_timeout > 0";
@@ -69,6 +73,7 @@ void PushSupervisor::reset()
   filtered_current_ = 0.0;
   pushed_object_ = 0;
   over_since_ = -1.0;
+  recoveries_ = 0;
 }
 
 void PushSupervisor::resetProgress(const Observation& obs)
@@ -136,6 +141,30 @@ Decision PushSupervisor::backOff(const Observation& obs, const std::string& reas
   return d;
 }
 
+Decision PushSupervisor::recover(const Observation& obs, const std::string& reason)
+{
+  if (recoveries_ == 0)
+  {
+    recovery_start_ = obs.position;
+  }
+  ++recoveries_;
+  if (params_.max_recoveries > 0 && recoveries_ > params_.max_recoveries)
+  {
+    // Every way out tried from here has ended where it began (move_base aborts when its recovery behaviours
+    // are exhausted): stop and fail the goal instead of dithering until its timeout.
+    Decision d;
+    d.mode = mode_ = Mode::kFailed;
+    d.stop = true;
+    char text[200];
+    std::snprintf(text, sizeof(text), "stuck: %d back-offs within %.1f m of (%.2f, %.2f) without progress, last: %s",
+                  recoveries_ - 1, params_.recovery_distance, recovery_start_.x(), recovery_start_.y(), reason.c_str());
+    d.reason = text;
+    pushed_object_ = 0;
+    return d;
+  }
+  return backOff(obs, reason, false);
+}
+
 Decision PushSupervisor::classify(const Observation& obs)
 {
   Decision d;
@@ -186,6 +215,11 @@ Decision PushSupervisor::update(const Observation& obs)
     // clock starts afresh.
     stuck_position_ = obs.position;
     stuck_time_ = obs.now;
+  }
+  if (mode_ == Mode::kPushing ||
+      (recoveries_ > 0 && (obs.position - recovery_start_).norm() >= params_.recovery_distance))
+  {
+    recoveries_ = 0;  // got somewhere (or an object is being pushed): the recoveries so far worked
   }
   if (mode_ == Mode::kIdle || mode_ == Mode::kPushing || dt > 1.0)
   {
@@ -283,7 +317,7 @@ Decision PushSupervisor::update(const Observation& obs)
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while %s", params_.progress_distance,
                     obs.now - since, modeName(mode_));
       pushed_object_ = 0;
-      return backOff(obs, reason, false);
+      return recover(obs, reason);
     }
     if (oscillating(obs))
     {
@@ -298,8 +332,8 @@ Decision PushSupervisor::update(const Observation& obs)
       }
       oscillation_position_ = obs.position;
       oscillation_time_ = obs.now;
-      Decision d = backOff(obs, reason, false);
-      d.oscillating = true;
+      Decision d = recover(obs, reason);
+      d.oscillating = d.mode == Mode::kBackingOff;
       return d;
     }
   }

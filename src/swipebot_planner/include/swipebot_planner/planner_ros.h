@@ -103,6 +103,8 @@ private:
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
+  /** Seconds since the push direction of object id was latched (latched_since_); -1 when none is. */
+  double latchedFor(uint32_t id, const ros::Time& now) const;
   /** Footprints of the tracked objects other than id (pushDirection, pushBlocked, pushRoom). */
   std::vector<std::vector<Eigen::Vector2d>> otherFootprints(uint32_t id) const;
   /** A stalled push of object by the robot facing heading (unit): an obstacle within push_block_distance ahead of

@@ -38,6 +38,9 @@ struct SupervisorParams
                                        //   time, whatever was commanded (turning, stopped by the look-ahead check)
   double oscillation_timeout = 20.0;   // s: following/approaching without getting oscillation_distance away from
   double oscillation_distance = 0.5;   //   m where this began is oscillating (move_base's pair; 0 s = off)
+  int max_recoveries = 8;              // back-offs while following/approaching (stuck, oscillating) without getting
+  double recovery_distance = 1.0;      //   m from where the first was, nor pushing, before the goal is aborted
+                                       //   (move_base's recoveries running out; 0 = never)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -72,7 +75,8 @@ struct Decision
   bool report_too_heavy = false;  // this cycle: report heavy_object as too heavy
   uint32_t heavy_object = 0;
   bool oscillating = false;  // this cycle: the robot dithered in place approaching pushed_object (0 = none)
-  std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s"
+  std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
+                             // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
 };
 
 class PushSupervisor
@@ -98,6 +102,8 @@ public:
 private:
   /** Stop and reverse; report = tell the costmap the pushed object is too heavy. */
   Decision backOff(const Observation& obs, const std::string& reason, bool report);
+  /** A back-off while following/approaching (reason): backOff, or mode failed once max_recoveries ran out. */
+  Decision recover(const Observation& obs, const std::string& reason);
   void resetProgress(const Observation& obs);
   /** True when asked to drive but moved less than progress_distance for progress_timeout. */
   bool stalled(const Observation& obs);
@@ -122,6 +128,8 @@ private:
   double stuck_time_ = 0.0;
   Eigen::Vector2d oscillation_position_{ 0.0, 0.0 };
   double oscillation_time_ = 0.0;
+  int recoveries_ = 0;                          // recover() back-offs since the robot last got anywhere
+  Eigen::Vector2d recovery_start_{ 0.0, 0.0 };  // where the first of them was
   Eigen::Vector2d back_off_start_{ 0.0, 0.0 };
   double back_off_time_ = 0.0;
 };

@@ -314,6 +314,59 @@ TEST(PushSupervisor, APushRestartsTheOscillationClock)
   EXPECT_NEAR(t - resumed, sup.params().oscillation_timeout, 0.3);
 }
 
+TEST(PushSupervisor, RecoveriesThatGetNowhereRunOutAndFailTheGoal)
+{
+  // Following, wiggling in place: each oscillation backs off (0.4 m), the robot comes back, again. After
+  // max_recoveries of them within recovery_distance the goal fails with the reason, the robot stopped.
+  auto stuck_here = [](double now)
+  {
+    Observation o = wiggling(now);
+    o.path_object = 0;  // following: no object on the way
+    return o;
+  };
+  PushSupervisor sup;
+  double t = 0.0;
+  int back_offs = 0;
+  Decision d;
+  for (; t < 2000.0 && d.mode != Mode::kFailed; t += 0.05)
+  {
+    const Mode before = sup.mode();
+    d = sup.update(stuck_here(t));
+    back_offs += d.mode == Mode::kBackingOff && before != Mode::kBackingOff ? 1 : 0;
+  }
+  ASSERT_EQ(d.mode, Mode::kFailed) << "never gave up";
+  EXPECT_EQ(back_offs, sup.params().max_recoveries);
+  EXPECT_TRUE(d.stop);
+  EXPECT_NE(d.reason.find("stuck: 8 back-offs"), std::string::npos) << d.reason;
+  EXPECT_NE(d.reason.find("oscillating"), std::string::npos) << d.reason;
+
+  // The same dithering, but the robot gets 1.5 m on between its bouts: it never gives up.
+  PushSupervisor moving;
+  t = 0.0;
+  d = Decision();
+  for (; t < 2000.0 && d.mode != Mode::kFailed; t += 0.05)
+  {
+    Observation o = stuck_here(t);
+    o.position.x() += 1.5 * std::floor(t / 45.0);
+    d = moving.update(o);
+  }
+  EXPECT_NE(d.mode, Mode::kFailed) << d.reason;
+
+  // Off with max_recoveries 0.
+  SupervisorParams off;
+  off.max_recoveries = 0;
+  ASSERT_EQ(off.validate(), "");
+  PushSupervisor never(off);
+  d = Decision();
+  for (t = 0.0; t < 1000.0 && d.mode != Mode::kFailed; t += 0.05)
+  {
+    d = never.update(stuck_here(t));
+  }
+  EXPECT_NE(d.mode, Mode::kFailed);
+  off.max_recoveries = -1;
+  EXPECT_NE(off.validate(), "");
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
