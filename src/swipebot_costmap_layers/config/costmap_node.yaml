@@ -26,8 +26,9 @@ cloud:
   min_obstacle_height: 0.04  # m, map z: lower points are floor (background ones prove their cell free)
   max_obstacle_height: 2.0   # m, map z: higher points (ceiling) are dropped
   max_range: 6.0             # m from the camera: farther points are dropped (depth noise)
-  min_object_range: 0.4      # m from the camera: nearer object points are dropped (a close-up of the object being
-                             #   lined up behind or pushed is where the labels are least reliable; the tracker keeps it)
+  min_fragile_range: 0.4     # m from the camera: nearer fragile-class points are dropped (a close-up of the object being
+                             #   lined up behind or pushed is where the labels are least reliable: a phantom "vase" is a
+                             #   keep-out in front of the robot; a real one was seen from farther and stays tracked)
   min_confidence: 0.5        # object points with a lower label confidence are dropped
   voxel_leaf: 0.04           # m, per-class voxel size (downsampling before SOR)
   sor_mean_k: 8              # Statistical Outlier Removal neighbours (0 = off)

@@ -59,11 +59,11 @@ struct CloudPipelineParams
   double min_obstacle_height{ 0.04 };  ///< m, map z; below: floor (free evidence), removed
   double max_obstacle_height{ 2.0 };   ///< m, map z; above: ceiling, removed
   double max_range{ 6.0 };             ///< m from the camera; farther points are ignored (depth noise)
-  /// m from the camera; nearer object-class points are ignored: a close-up (lining up behind an
-  /// object, pushing it) fills the image with one face, where a network's labels are least
-  /// reliable (patches called "vase" or "trolley" inside the box being pushed). The tracker keeps
-  /// the object and the LIDAR its near face. Background points still prove floor free. 0 = off.
-  double min_object_range{ 0.4 };
+  /// m from the camera; nearer points of a fragile class are ignored: a close-up (lining up behind an
+  /// object, pushing it) fills the image with one face, where a network's labels are least reliable
+  /// (patches of the box being pushed called "glass vase"), and a phantom fragile object is a lethal
+  /// keep-out in front of the robot. A real one was seen from farther (the tracker keeps it). 0 = off.
+  double min_fragile_range{ 0.4 };
   double min_confidence{ 0.5 };      ///< object points with a lower confidence are ignored
   double voxel_leaf{ 0.04 };         ///< m, per-class voxel size
   int sor_mean_k{ 8 };               ///< SOR neighbours; 0 disables SOR
@@ -92,7 +92,7 @@ struct CloudStats
   std::size_t invalid{ 0 };        ///< NaN / inf coordinates
   std::size_t unknown_label{ 0 };  ///< label not in semantic_classes.yaml
   std::size_t low_confidence{ 0 };
-  std::size_t too_close{ 0 };  ///< object-class points nearer than min_object_range
+  std::size_t too_close{ 0 };  ///< fragile-class points nearer than min_fragile_range
   std::size_t floor{ 0 };
   std::size_t object_points{ 0 };  ///< object-class points inside the height band
   std::size_t voxels{ 0 };
@@ -122,7 +122,7 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   CloudPipelineParams params_;
-  std::array<std::uint8_t, 256> class_kind_{};  ///< 0 unknown, 1 background, 2 object class
+  std::array<std::uint8_t, 256> class_kind_{};  ///< 0 unknown, 1 background, 2 object class, 3 fragile object class
 };
 
 }  // namespace swipebot_costmap_layers

@@ -22,6 +22,7 @@ namespace
 constexpr std::uint8_t kKindUnknown = 0;
 constexpr std::uint8_t kKindBackground = 1;
 constexpr std::uint8_t kKindObject = 2;
+constexpr std::uint8_t kKindFragile = 3;  // an object class that is fragile (min_fragile_range)
 
 /// Raw-point statistics of one voxel: centroid sums and the xy extent (for accurate hulls).
 struct Voxel
@@ -228,9 +229,9 @@ void CloudPipelineParams::validate() const
   {
     fail("max_range must be > 0");
   }
-  if (!(min_object_range >= 0.0 && min_object_range < max_range))
+  if (!(min_fragile_range >= 0.0 && min_fragile_range < max_range))
   {
-    fail("min_object_range must be in [0, max_range)");
+    fail("min_fragile_range must be in [0, max_range)");
   }
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0))
   {
@@ -341,7 +342,7 @@ void CloudPipeline::configure(const CloudPipelineParams& params, const swipebot_
   class_kind_.fill(kKindUnknown);
   for (const auto& c : classes.classes())
   {
-    class_kind_[c.id] = c.id == 0 ? kKindBackground : kKindObject;
+    class_kind_[c.id] = c.id == 0 ? kKindBackground : c.fragile ? kKindFragile : kKindObject;
   }
 }
 
@@ -365,7 +366,7 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
   const float z_lo = static_cast<float>(params_.min_obstacle_height);
   const float z_hi = static_cast<float>(params_.max_obstacle_height);
   const float range2 = static_cast<float>(params_.max_range * params_.max_range);
-  const float near2 = static_cast<float>(params_.min_object_range * params_.min_object_range);
+  const float near2 = static_cast<float>(params_.min_fragile_range * params_.min_fragile_range);
   const float min_conf = static_cast<float>(params_.min_confidence);
   const float inv_res = static_cast<float>(1.0 / grid.resolution());
   const float ox = static_cast<float>(grid.originX());
@@ -415,11 +416,11 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
       }
       continue;
     }
-    if (mz > z_hi || kind != kKindObject)
+    if (mz > z_hi || kind < kKindObject)
     {
       continue;
     }
-    if (d2 < near2)
+    if (kind == kKindFragile && d2 < near2)
     {
       ++stats.too_close;
       continue;

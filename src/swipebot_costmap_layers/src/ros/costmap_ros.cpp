@@ -63,7 +63,7 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   q.min_obstacle_height = p.param("cloud/min_obstacle_height", q.min_obstacle_height);
   q.max_obstacle_height = p.param("cloud/max_obstacle_height", q.max_obstacle_height);
   q.max_range = p.param("cloud/max_range", q.max_range);
-  q.min_object_range = p.param("cloud/min_object_range", q.min_object_range);
+  q.min_fragile_range = p.param("cloud/min_fragile_range", q.min_fragile_range);
   q.min_confidence = p.param("cloud/min_confidence", q.min_confidence);
   q.voxel_leaf = p.param("cloud/voxel_leaf", q.voxel_leaf);
   q.sor_mean_k = p.param("cloud/sor_mean_k", q.sor_mean_k);

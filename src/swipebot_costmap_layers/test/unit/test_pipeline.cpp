@@ -177,7 +177,7 @@ TEST(CloudPipeline, ObjectLabelsOfACloseUpAreIgnored)
 {
   // The robot touches the box (lining up, pushing): the camera, 0.5 m up, looks down onto its top
   // from a few centimetres, where a network's labels are least reliable; a patch it calls "glass
-  // vase" there is not a fragile object. With min_object_range 0 the same view makes one.
+  // vase" there is not a fragile object. With min_fragile_range 0 the same view makes one; the box stays.
   const std::uint32_t vase = 4;
   synthetic::Scene scene;
   scene.boxes = { box(1.6, -0.3, 2.0, 0.3, 0.45), box(1.64, -0.1, 1.8, 0.1, 0.47, vase) };
@@ -188,7 +188,7 @@ TEST(CloudPipeline, ObjectLabelsOfACloseUpAreIgnored)
                          [](const TrackedObject& o) { return o.state == kStateFragile; });
   };
   CostmapParams off;
-  off.cloud.min_object_range = 0.0;
+  off.cloud.min_fragile_range = 0.0;
   test::Stack control(off);
   CloudStats all;
   control.see(scene, &all);
@@ -199,6 +199,8 @@ TEST(CloudPipeline, ObjectLabelsOfACloseUpAreIgnored)
   s.see(scene, &stats);
   EXPECT_GT(stats.too_close, 0u);
   EXPECT_EQ(fragile(s.costmap), 0);
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  EXPECT_EQ(s.costmap.objects()[0].class_name, "box");
 }
 
 TEST(Tracker, MovedTenCentimetresKeepsIdAndOldCellsClear)
