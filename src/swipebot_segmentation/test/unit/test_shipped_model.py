@@ -1,13 +1,17 @@
-"""The shipped model loads (weights_only) and labels rendered held-out test images above a floor.
+"""The shipped models load (weights_only) and label rendered held-out test images above a floor.
+
+Every file in the package's models/ folder (the default and the other stages shipped beside it).
 
 The images are 640x480 robot-camera renders from the test split (scene seeds no training set
 used), run through the node's own inference path (the shipped model scores mIoU 46 %, background 75 % on
 them). The floors catch a broken or wrong model (untrained: mIoU < 20 %), not a small regression.
 """
 
+import glob
 import os
 
 import numpy as np
+import pytest
 import torch
 
 from swipebot_segmentation.dataset import read_sample, read_split
@@ -20,19 +24,26 @@ NAMES = ["background", "box", "trash_can", "food_trolley", "glass_vase"]
 SAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "scenes_test_sample")
 MIOU_FLOOR = 0.30
 BACKGROUND_FLOOR = 0.60
+SHIPPED = sorted(glob.glob(os.path.join(os.path.dirname(DEFAULT_MODEL), "*.pt")))
 
 
-def test_shipped_model_metadata_and_size():
-    assert os.path.getsize(DEFAULT_MODEL) <= 20 * 1024 * 1024
-    data = torch.load(DEFAULT_MODEL, map_location="cpu", weights_only=True)
+def test_the_default_model_is_shipped():
+    assert DEFAULT_MODEL in SHIPPED, SHIPPED
+
+
+@pytest.mark.parametrize("model", SHIPPED, ids=os.path.basename)
+def test_shipped_model_metadata_and_size(model):
+    assert os.path.getsize(model) <= 20 * 1024 * 1024
+    data = torch.load(model, map_location="cpu", weights_only=True)
     assert data["arch"] == "lraspp_mobilenet_v3_large" and data["class_names"] == NAMES
     channels = INPUTS[data.get("inputs", "rgb")]
     assert data["input_size"] == [320, 240] and len(data["mean"]) == channels and len(data["std"]) == channels
 
 
-def test_shipped_model_labels_rendered_test_images():
+@pytest.mark.parametrize("model", SHIPPED, ids=os.path.basename)
+def test_shipped_model_labels_rendered_test_images(model):
     torch.set_num_threads(1)
-    seg = Segmenter.from_file(DEFAULT_MODEL, NAMES)
+    seg = Segmenter.from_file(model, NAMES)
     cm = ConfusionMatrix(len(NAMES))
     for sid in read_split(SAMPLE, "test"):
         rgb, labels, depth = read_sample(SAMPLE, sid, depth=True)
