@@ -1,9 +1,9 @@
 """The shipped models load (weights_only) and label rendered held-out test images above a floor.
 
-Every file in the package's models/ folder (the default and the other stages shipped beside it).
+Every file in the package's models/ folder (the default and any other file shipped beside it).
 
 The images are 640x480 robot-camera renders from the test split (scene seeds no training set
-used), run through the node's own inference path (the shipped model scores mIoU 46 %, background 75 % on
+used), run through the node's own inference path (the default, stage 7, scores mIoU 76 %, background 88 % on
 them). The floors catch a broken or wrong model (untrained: mIoU < 20 %), not a small regression.
 """
 
