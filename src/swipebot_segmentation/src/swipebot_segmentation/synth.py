@@ -238,23 +238,22 @@ def _look_at_pose(rng, target_xy, corridor_half_width, dist_range=(0.5, 3.0), ya
     return target_xy[0] - 1.5, 0.0, 0.0
 
 
-ROBOT_RADIUS_M = 0.25  # swipebot_sim.robot.RobotParams.radius: the camera sits on its front
-
-
-def _close_pose(rng, obj, corridor_half_width, max_gap=0.35, yaw_noise_deg=10.0):
-    """A robot pose (x, y, yaw) facing ``obj`` (an ObjectSpec) from 0 to ``max_gap`` metres off its
-    surface: the view while lining up behind an object and while pushing it, which a pose
-    ``dist_range`` from the object's centre rarely gives. The distance to the surface along the
-    bearing is the footprint's support function (exact for convex footprints)."""
+def _close_pose(rng, obj, corridor_half_width, robot_radius, max_gap=0.35, yaw_noise_deg=10.0):
+    """A robot pose (x, y, yaw) facing ``obj`` (an ObjectSpec), its disc (``robot_radius``) from 0 to
+    about ``max_gap`` metres off the object's surface: the view while lining up behind an object and
+    while pushing it, which a pose ``dist_range`` from the object's centre rarely gives. The footprint's
+    support function along the bearing bounds the distance to the surface from below, so the disc
+    always clears the object (a corner off the bearing can leave a little more than ``max_gap``).
+    None when no bearing keeps the robot inside the corridor."""
     cx, cy = obj.pose.x, obj.pose.y
     footprint = obj.footprint()
     for _ in range(50):
         bearing = rng.uniform(-0.6 * math.pi, 0.6 * math.pi) + (math.pi if rng.random() < 0.8 else 0.0)
         ux, uy = math.cos(bearing), math.sin(bearing)
         reach = max((px - cx) * ux + (py - cy) * uy for px, py in footprint)
-        d = reach + ROBOT_RADIUS_M + rng.uniform(0.0, max_gap)
+        d = reach + robot_radius + rng.uniform(0.0, max_gap)
         x, y = cx + d * ux, cy + d * uy
-        if abs(y) < corridor_half_width - ROBOT_RADIUS_M:
+        if abs(y) < corridor_half_width - robot_radius:
             yaw = math.atan2(cy - y, cx - x) + math.radians(rng.uniform(-yaw_noise_deg, yaw_noise_deg))
             return x, y, yaw
     return None
@@ -273,8 +272,10 @@ def render_scenes(
     """
     if not 0.0 <= close_fraction <= 1.0:
         raise ValueError(f"close_fraction must be in [0, 1], got {close_fraction}")
+    from swipebot_sim.robot import RobotParams
     from swipebot_sim.scenario import random_scenario
 
+    robot_radius = RobotParams().radius
     bar = tqdm(total=n, desc="backgrounds" if empty else "scene renders", disable=not progress)
     made, k = 0, 0
     while made < n:
@@ -291,7 +292,10 @@ def render_scenes(
                 world.randomize_appearance(int(rng.integers(0, 2**31 - 1)))
                 if sc.objects and rng.random() > 0.1:
                     obj = sc.objects[int(rng.integers(0, len(sc.objects)))]
-                    close = _close_pose(rng, obj, half) if close_fraction and rng.random() < close_fraction else None
+                    # No draw at close_fraction 0: the renders of earlier versions, byte for byte.
+                    close = None
+                    if close_fraction and rng.random() < close_fraction:
+                        close = _close_pose(rng, obj, half, robot_radius)
                     x, y, yaw = close or _look_at_pose(rng, (obj.pose.x, obj.pose.y), half)
                 else:
                     x = rng.uniform(0.0, sc.goal.x + 1.0)

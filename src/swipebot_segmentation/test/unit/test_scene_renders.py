@@ -5,7 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from swipebot_segmentation.synth import ROBOT_RADIUS_M, _close_pose, render_scenes
+from swipebot_segmentation.synth import _close_pose, render_scenes
+from swipebot_sim.robot import RobotParams
+
+ROBOT_RADIUS_M = RobotParams().radius
 
 
 def _distance_to_footprint(x, y, footprint):
@@ -27,7 +30,7 @@ def test_a_close_pose_puts_the_robot_disc_just_off_the_object_facing_it():
         sc = random_scenario(seed=seed)
         half = 0.5 * sc.corridor.width
         for obj in sc.objects:
-            pose = _close_pose(rng, obj, half)
+            pose = _close_pose(rng, obj, half, ROBOT_RADIUS_M)
             if pose is None:
                 continue
             x, y, yaw = pose
