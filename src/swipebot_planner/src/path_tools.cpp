@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -11,7 +10,13 @@ namespace swipebot_planner
 namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kCos45 = 0.70710678118654752;  // a push within 45 degrees of a jammed one is that push
+
+/** A push within 45 degrees of a jammed one is that push again. */
+bool nearJammed(const Eigen::Vector2d& direction, const std::vector<Eigen::Vector2d>& jammed)
+{
+  return std::any_of(jammed.begin(), jammed.end(),
+                     [&direction](const Eigen::Vector2d& j) { return direction.dot(j) > kCos45; });
+}
 
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
@@ -344,8 +349,7 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
                    double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
 {
-  const auto excluded = [&jammed](const Eigen::Vector2d& v)
-  { return std::any_of(jammed.begin(), jammed.end(), [&v](const Eigen::Vector2d& j) { return v.dot(j) > kCos45; }); };
+  const auto excluded = [&jammed](const Eigen::Vector2d& v) { return nearJammed(v, jammed); };
   bool inside = false, done = false;
   Eigen::Vector2d entry(0.0, 0.0), last(0.0, 0.0);
   for (size_t i = 1; i < path.size() && !done; ++i)
@@ -481,8 +485,7 @@ Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vec
                             const std::vector<Eigen::Vector2d>& jammed)
 {
   const Eigen::Vector2d opposite = -direction;
-  if (std::any_of(jammed.begin(), jammed.end(),
-                  [&opposite](const Eigen::Vector2d& j) { return opposite.dot(j) > kCos45; }))
+  if (nearJammed(opposite, jammed))
   {
     return direction;
   }

@@ -13,11 +13,6 @@
 
 namespace swipebot_planner
 {
-namespace
-{
-constexpr double kCos45 = 0.70710678118654752;  // cos(45 degrees): "about the same direction" below
-}  // namespace
-
 std::string NodeParams::validate() const
 {
   if (global_frame.empty() || robot_frame.empty())

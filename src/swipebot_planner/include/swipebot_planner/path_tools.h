@@ -12,6 +12,9 @@ namespace swipebot_planner
 {
 using Path = std::vector<Eigen::Vector2d>;  // waypoints, m, map frame
 
+/** cos(45 degrees): two push directions closer than 45 degrees are the same push (jams, latched directions). */
+constexpr double kCos45 = 0.70710678118654752;
+
 /** Cell centres of an A* result, in the map frame. */
 Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells);
 
