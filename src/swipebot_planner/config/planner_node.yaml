@@ -89,6 +89,9 @@ oscillation_distance: 0.5       #   m the robot was this long ago (through back-
 max_recoveries: 8               # back-offs while following or approaching (stuck, oscillating) with the robot never
 recovery_distance: 1.0          #   recovery_distance m from where the first was, and no push, before the goal is
                                 #   aborted "stuck: ..." (move_base's recoveries running out); 0 = never give up
+contact_distance: 0.2           # m: a push that stalls (current, no progress) with the robot's rim farther than this
+                                #   from the object's footprint is held by something else (the wall beside a box,
+                                #   scraped turning in behind it): back off as from a stuck approach, report nothing
 back_off_distance: 0.4          # m reversed after an aborted push, then replan
 back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached

@@ -133,6 +133,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("oscillation_distance", s.oscillation_distance);
   get("max_recoveries", s.max_recoveries);
   get("recovery_distance", s.recovery_distance);
+  get("contact_distance", s.contact_distance);
   get("back_off_distance", s.back_off_distance);
   get("back_off_speed", s.back_off_speed);
   get("back_off_timeout", s.back_off_timeout);
@@ -724,6 +725,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         nextPushTarget(grid_, Path(path_.begin() + nearest, path_.end()), config_.grid.robot_radius);
     obs.path_object = entry.object_id;
     obs.distance_to_object = entry.distance;
+    if (const swipebot_msgs::SemanticObject* o = findObject(entry.object_id))
+    {
+      obs.object_gap = std::max(0.0, distanceToPolygon(robot, fromMsg(*o).footprint) - config_.grid.robot_radius);
+    }
   }
   obs.driving = std::abs(last_cmd_.linear) > 0.02;
   obs.currents_valid = true;

@@ -55,6 +55,10 @@ std::string SupervisorParams::validate() const
   {
     return "max_recoveries must be >= 0 (0 = never give up), recovery_distance > 0";
   }
+  if (!(contact_distance >= 0.0))
+  {
+    return "contact_distance must be >= 0";
+  }
   if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
   {
     return "back_off_distance must be >= 0, back_off_speed and back_off_timeout > 0";
@@ -165,6 +169,20 @@ Decision PushSupervisor::recover(const Observation& obs, const std::string& reas
   return backOff(obs, reason, false);
 }
 
+Decision PushSupervisor::stall(const Observation& obs, const std::string& reason)
+{
+  if (obs.object_gap > params_.contact_distance)
+  {
+    // The robot is not at the object: what holds it is something else (the wall beside a box it scraped while
+    // turning in behind it). Nothing is known about the object; back off as from a stuck approach.
+    char text[64];
+    std::snprintf(text, sizeof(text), ", %.2f m short of object %u", obs.object_gap, pushed_object_);
+    pushed_object_ = 0;
+    return recover(obs, reason + text);
+  }
+  return backOff(obs, reason, true);
+}
+
 Decision PushSupervisor::classify(const Observation& obs)
 {
   Decision d;
@@ -216,7 +234,7 @@ Decision PushSupervisor::update(const Observation& obs)
     stuck_position_ = obs.position;
     stuck_time_ = obs.now;
   }
-  if (mode_ == Mode::kPushing ||
+  if ((mode_ == Mode::kPushing && obs.object_gap <= params_.contact_distance) ||
       (recoveries_ > 0 && (obs.position - recovery_start_).norm() >= params_.recovery_distance))
   {
     recoveries_ = 0;  // got somewhere (or an object is being pushed): the recoveries so far worked
@@ -290,7 +308,7 @@ Decision PushSupervisor::update(const Observation& obs)
         char reason[128];
         std::snprintf(reason, sizeof(reason), "current %.1f A > %.1f A for %.1f s", over_peak_, threshold,
                       obs.now - over_since_);
-        return backOff(obs, reason, true);
+        return stall(obs, reason);
       }
     }
     else
@@ -303,7 +321,7 @@ Decision PushSupervisor::update(const Observation& obs)
       char reason[128];
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while pushing",
                     params_.progress_distance, obs.now - since);
-      return backOff(obs, reason, true);
+      return stall(obs, reason);
     }
   }
   else if ((mode_ == Mode::kFollowing || mode_ == Mode::kApproaching) && obs.has_path)

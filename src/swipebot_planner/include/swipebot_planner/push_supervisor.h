@@ -41,6 +41,9 @@ struct SupervisorParams
   int max_recoveries = 8;              // back-offs while following/approaching (stuck, oscillating) without getting
   double recovery_distance = 1.0;      //   m from where the first was, nor pushing, before the goal is aborted
                                        //   (move_base's recoveries running out; 0 = never)
+  double contact_distance = 0.2;       // m: a push that stalls with the robot's rim farther than this from the
+                                       //   object's footprint is held by something else (a wall it scraped on the
+                                       //   way to the object): a back-off as while approaching, nothing reported
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -57,6 +60,7 @@ struct Observation
   bool plan_failed = false;         // the latest plan failed (the node keeps the reason)
   uint32_t path_object = 0;         // object whose zone the path enters next (or the robot is in), 0 = none
   double distance_to_object = 0.0;  // m along the path to that zone, 0 when inside
+  double object_gap = 0.0;          // m from the robot's rim to that object's footprint (0 when touching)
   bool driving = false;             // the last command asked for forward/backward motion (not just turning)
   bool currents_valid = false;
   double current = 0.0;                  // A, max(left, right)
@@ -102,6 +106,8 @@ public:
 private:
   /** Stop and reverse; report = tell the costmap the pushed object is too heavy. */
   Decision backOff(const Observation& obs, const std::string& reason, bool report);
+  /** A stalled push (reason): backOff reporting the object, or recover() when the robot is not at it. */
+  Decision stall(const Observation& obs, const std::string& reason);
   /** A back-off while following/approaching (reason): backOff, or mode failed once max_recoveries ran out. */
   Decision recover(const Observation& obs, const std::string& reason);
   void resetProgress(const Observation& obs);

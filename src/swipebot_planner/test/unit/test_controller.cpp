@@ -153,6 +153,57 @@ TEST(PushSupervisor, SustainedCurrentAbortsReportsBacksOffAndReplans)
   EXPECT_EQ(sup.update(free_path).mode, Mode::kFollowing);
 }
 
+TEST(PushSupervisor, AStallAwayFromTheObjectIsNotTheObjects)
+{
+  // paper_2, box against the wall: turning in behind it the robot scrapes the wall 0.43 m short of the box, in
+  // the push zone, and the current rises. That says nothing about the box: back off without a report, like a
+  // stuck approach, and such back-offs run out like one (max_recoveries). Touching the box, the same stall is
+  // the box's (control).
+  auto scraping = [](double now, double gap)
+  {
+    Observation o = pushingObs(now, 7.9, 1.0);
+    o.object_gap = gap;
+    return o;
+  };
+  PushSupervisor sup;
+  Decision d;
+  double t = 0.0;
+  for (; t < 5.0 && d.mode != Mode::kBackingOff; t += 0.02)
+  {
+    d = sup.update(scraping(t, 0.43));
+  }
+  ASSERT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_FALSE(d.report_too_heavy);
+  EXPECT_EQ(d.heavy_object, 0u);
+  EXPECT_NE(d.reason.find("> 7.2 A"), std::string::npos) << d.reason;
+  EXPECT_NE(d.reason.find("0.43 m short of object 7"), std::string::npos) << d.reason;
+
+  int back_offs = 1;
+  for (; t < 2000.0 && d.mode != Mode::kFailed; t += 0.02)
+  {
+    const Mode before = sup.mode();
+    d = sup.update(scraping(t, 0.43));
+    back_offs += d.mode == Mode::kBackingOff && before != Mode::kBackingOff ? 1 : 0;
+  }
+  ASSERT_EQ(d.mode, Mode::kFailed) << "never gave up";
+  EXPECT_EQ(back_offs, sup.params().max_recoveries);
+  EXPECT_NE(d.reason.find("short of object 7"), std::string::npos) << d.reason;
+
+  PushSupervisor touching;
+  d = Decision();
+  int reports = 0;
+  for (t = 0.0; t < 500.0 && d.mode != Mode::kFailed; t += 0.02)
+  {
+    d = touching.update(scraping(t, 0.1));
+    reports += d.report_too_heavy ? 1 : 0;
+  }
+  EXPECT_NE(d.mode, Mode::kFailed) << "control: a push of the object is no recovery";
+  EXPECT_GT(reports, sup.params().max_recoveries);
+  SupervisorParams bad;
+  bad.contact_distance = -0.1;
+  EXPECT_NE(bad.validate(), "");
+}
+
 TEST(PushSupervisor, NoProgressAbortsAndFreePathIsTaken)
 {
   PushSupervisor sup;
