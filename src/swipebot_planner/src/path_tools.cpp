@@ -514,17 +514,22 @@ PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Ve
   }
   mean /= static_cast<double>(footprint.size());
   line.centroid = std::abs(area2) > 1e-9 ? Eigen::Vector2d(weighted / (3.0 * area2)) : mean;
+  const Eigen::Vector2d normal(-direction.y(), direction.x());
+  double left = 0.0, right = 0.0;
   for (const auto& v : footprint)
   {
     const double s = (v - line.centroid).dot(direction);
     line.front = std::max(line.front, s);
     line.back = std::max(line.back, -s);
+    left = std::max(left, (v - line.centroid).dot(normal));
+    right = std::min(right, (v - line.centroid).dot(normal));
   }
+  line.half_width = 0.5 * (left - right);
   return line;
 }
 
 double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& normal,
-                         double max_shift)
+                         double max_shift, double keep_off)
 {
   const double step = 0.5 * grid.resolution;
   for (int k = 0; k * step <= max_shift + 1e-9; ++k)
@@ -532,13 +537,40 @@ double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const
     for (const double o : { k * step, -k * step })
     {
       Cell c;
-      if (grid.worldToCell(p + o * normal, &c) && grid.factorAt(c) < kBlocked && grid.zoneAt(c) == 0)
+      if (grid.worldToCell(p + o * normal, &c) && grid.factorAt(c) < kBlocked && grid.zoneAt(c) == 0 &&
+          (!(keep_off > 0.0) || clearOfLethal(grid, p + o * normal, keep_off)))
       {
         return o;
       }
     }
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double distance)
+{
+  if (grid.raw_cost.empty())
+  {
+    return true;
+  }
+  const auto index = [&grid](double v, double origin, int size)
+  { return std::clamp(static_cast<int>(std::floor((v - origin) / grid.resolution)), 0, size - 1); };
+  const int x0 = index(p.x() - distance, grid.origin_x, grid.width),
+            x1 = index(p.x() + distance, grid.origin_x, grid.width);
+  const int y0 = index(p.y() - distance, grid.origin_y, grid.height),
+            y1 = index(p.y() + distance, grid.origin_y, grid.height);
+  for (int y = y0; y <= y1; ++y)
+  {
+    for (int x = x0; x <= x1; ++x)
+    {
+      if (grid.raw_cost[static_cast<size_t>(y) * grid.width + x] >= kCostLethal &&
+          (grid.cellCenter(Cell{ x, y }) - p).norm() < distance)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id)

@@ -40,9 +40,10 @@ std::string NodeParams::validate() const
     return "collision_check_distance and shortcut_max_segment must be >= 0";
   }
   if (!(push_run_up >= 0.0) || !(push_lateral_tolerance > 0.0) || !(push_snap_angle >= 0.0) ||
-      !(push_sweep_distance >= 0.0))
+      !(push_sweep_distance >= 0.0) || !(push_wall_clearance >= 0.0))
   {
-    return "push_run_up, push_snap_angle and push_sweep_distance must be >= 0, push_lateral_tolerance > 0";
+    return "push_run_up, push_snap_angle, push_sweep_distance and push_wall_clearance must be >= 0, "
+           "push_lateral_tolerance > 0";
   }
   if (!(push_jam_distance > 0.0) || push_max_jams < 0 || !(push_redirect_distance >= 0.0) ||
       !(push_block_distance >= 0.0))
@@ -86,6 +87,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("align_push", n.align_push);
   get("push_run_up", n.push_run_up);
   get("push_lateral_tolerance", n.push_lateral_tolerance);
+  get("push_wall_clearance", n.push_wall_clearance);
   get("push_snap_angle", n.push_snap_angle);
   get("push_sweep_distance", n.push_sweep_distance);
   get("push_jam_distance", n.push_jam_distance);
@@ -577,9 +579,20 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   const Eigen::Vector2d& d = line.direction;
   const Eigen::Vector2d normal(-d.y(), d.x());
   // The pre-push pose, slid sideways off blocked cells (the perceived footprint of a box along a wall takes
-  // in wall points, which pulls its centroid into the wall's inscribed band).
+  // in wall points, which pulls its centroid into the wall's inscribed band), and where it can, push_wall_clearance
+  // off the wall beside the object (turning in behind a box that stands against the wall, the robot scraped it).
+  // The clearance shift stays within a quarter of the object's width, so that the push stays on its face.
   const Eigen::Vector2d behind = line.centroid - d * (line.back + radius + config_.node.push_run_up);
-  const double offset = freeLateralOffset(grid_, behind, normal, radius);
+  double offset = std::numeric_limits<double>::quiet_NaN();
+  if (config_.node.push_wall_clearance > 0.0)
+  {
+    offset = freeLateralOffset(grid_, behind, normal, std::min(radius, 0.5 * line.half_width),
+                               radius + config_.node.push_wall_clearance);
+  }
+  if (std::isnan(offset))
+  {
+    offset = freeLateralOffset(grid_, behind, normal, radius);
+  }
   const Eigen::Vector2d centre = line.centroid + (std::isfinite(offset) ? offset : 0.0) * normal;
   const Eigen::Vector2d run_up = behind + (centre - line.centroid);
   const Eigen::Vector2d through = centre + d * (line.front + radius);  // robot centre past the rear face

@@ -59,6 +59,7 @@ struct PushLine
   Eigen::Vector2d direction{ 1.0, 0.0 };  // unit push direction
   double back = 0.0;                      // m from the centroid to the footprint's rear along -direction
   double front = 0.0;                     // m from the centroid to the footprint's front along direction
+  double half_width = 0.0;                // m, half the footprint's extent across direction
 };
 
 /**
@@ -124,10 +125,15 @@ PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Ve
 
 /**
  * The smallest lateral offset o (|o| <= max_shift, half-cell steps) that puts p + o * normal on a traversable
- * cell outside every zone: slides a pre-push pose off a wall's inscribed band. NaN when there is none.
+ * cell outside every zone: slides a pre-push pose off a wall's inscribed band. With keep_off > 0 (m) the point
+ * must also be at least keep_off from every lethal cell of the raw costmap (the robot's rim a margin off the wall
+ * beside a box, which it would scrape turning in behind it). NaN when there is none.
  */
 double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& normal,
-                         double max_shift);
+                         double max_shift, double keep_off = 0.0);
+
+/** True when no lethal cell of the raw costmap has its centre within distance (m) of p (true without raw costs). */
+bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double distance);
 
 /**
  * Index of the first waypoint after the path has entered object_id's zone and left it again (path.size()

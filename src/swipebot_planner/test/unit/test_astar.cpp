@@ -546,6 +546,32 @@ TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
   EXPECT_NEAR(roomierSide(grid, b.footprint, d, 1.0, {}, { up }).y(), -1.0, 1e-9) << "up jammed";
 }
 
+TEST(PathTools, APrePushPoseBesideAWallKeepsTheRobotOffIt)
+{
+  // paper_2: a light box 0.5 x 0.6 m stands 0.02 m above the wall's lethal row. Pushed +x, the pre-push pose on its
+  // centre line leaves the robot's rim 0.1 m off the wall, and turning in behind the box the robot scraped it. With
+  // keep_off (robot radius + 0.15 m) the pose slides up by 0.075 m, within a quarter of the box's width.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.27, 3.3, 0.87, 2.0);
+  const SearchGrid grid = buildSearchGrid(costs, { b }, {}, SearchGridParams());
+  const Eigen::Vector2d right(1.0, 0.0), up(0.0, 1.0);
+  const PushLine line = pushLine(b.footprint, right);
+  EXPECT_NEAR(line.half_width, 0.3, 1e-9);
+  EXPECT_NEAR(pushLine(b.footprint, up).half_width, 0.25, 1e-9);
+  const Eigen::Vector2d behind = line.centroid - right * (line.back + 0.25 + 0.5);
+  EXPECT_DOUBLE_EQ(freeLateralOffset(grid, behind, up, 0.25), 0.0) << "control: a free cell already";
+  EXPECT_FALSE(clearOfLethal(grid, behind, 0.4)) << "the wall's lethal row 0.345 m below";
+  EXPECT_TRUE(clearOfLethal(grid, behind, 0.3));
+  const double offset = freeLateralOffset(grid, behind, up, 0.5 * line.half_width, 0.4);
+  EXPECT_NEAR(offset, 0.075, 1e-9);
+  EXPECT_TRUE(clearOfLethal(grid, behind + offset * up, 0.4));
+  // Too little room for it (a quarter of a narrow object's width): none, and the node keeps the plain offset.
+  EXPECT_TRUE(std::isnan(freeLateralOffset(grid, behind, up, 0.05, 0.4)));
+  SearchGrid no_costs = grid;
+  no_costs.raw_cost.clear();
+  EXPECT_TRUE(clearOfLethal(no_costs, behind, 0.4)) << "nothing known is lethal";
+}
+
 TEST(PathTools, PushRoomStopsAtAMovableNeighbourTheCostmapDoesNotShow)
 {
   // A box in the lower half of the corridor with a second movable box 0.2 m ahead (+x) and a third 0.15 m above
