@@ -3,7 +3,7 @@
 Every file in the package's models/ folder (the default and any other file shipped beside it).
 
 The images are 640x480 robot-camera renders from the test split (scene seeds no training set
-used), run through the node's own inference path (the default, stage 7, scores mIoU 76 %, background 88 % on
+used), run through the node's own inference path (the default, stage 8, scores mIoU 75 %, background 88 % on
 them). The floors catch a broken or wrong model (untrained: mIoU < 20 %), not a small regression.
 """
 
