@@ -23,9 +23,9 @@ align_push: true                # approach the object to push from behind (pre-p
 push_run_up: 0.5                # m of straight run-up on the push line before the object's zone (pre-push pose)
 push_lateral_tolerance: 0.1     # m: the robot this close to the push line (and behind its start) pushes on along it;
                                 #   farther off (the object slid or turned away) it lines up again
-push_wall_clearance: 0.15       # m: the pre-push pose slides sideways (up to robot_radius) to keep the robot's rim this
-                                #   far off lethal cells where it can (a box against the wall: turning in behind it the
-                                #   robot scraped the wall); 0 = off
+push_wall_clearance: 0.15       # m: the pre-push pose slides sideways (at most a quarter of the object's width) to keep
+                                #   the robot's rim this far off lethal cells where it can (a box against the wall:
+                                #   turning in behind it the robot scraped the wall); 0 = off
 push_snap_angle: 0.5            # rad: a push direction this close to a footprint face's normal pushes square onto it
 push_sweep_distance: 0.5        # m: among those faces the best aligned whose push moves the footprint this far without
                                 #   covering another obstacle's lethal cell wins (the best aligned when every one jams)

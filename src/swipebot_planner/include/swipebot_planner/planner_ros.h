@@ -49,8 +49,8 @@ struct NodeParams
   bool align_push = true;                 // approach a pushed object from behind, push through its centroid
   double push_run_up = 0.5;               // m of straight run-up on the push line before the object's zone
   double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
-  double push_wall_clearance = 0.15;      // m: the pre-push pose slides sideways (up to robot_radius) to keep the
-                                          //   robot's rim this far off lethal cells, where it can (0 = off)
+  double push_wall_clearance = 0.15;      // m: the pre-push pose slides sideways (at most a quarter of the object's
+                                          //   width) to keep the robot's rim this far off lethal cells (0 = off)
   double push_snap_angle = 0.5;           // rad: push directions this close to a face normal push square onto it
   double push_sweep_distance = 0.5;       // m: a face whose push drives the object into an obstacle this soon loses
   double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
