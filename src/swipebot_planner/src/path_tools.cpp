@@ -553,24 +553,13 @@ bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double dist
   {
     return true;
   }
-  const auto index = [&grid](double v, double origin, int size)
-  { return std::clamp(static_cast<int>(std::floor((v - origin) / grid.resolution)), 0, size - 1); };
-  const int x0 = index(p.x() - distance, grid.origin_x, grid.width),
-            x1 = index(p.x() + distance, grid.origin_x, grid.width);
-  const int y0 = index(p.y() - distance, grid.origin_y, grid.height),
-            y1 = index(p.y() + distance, grid.origin_y, grid.height);
-  for (int y = y0; y <= y1; ++y)
-  {
-    for (int x = x0; x <= x1; ++x)
-    {
-      if (grid.raw_cost[static_cast<size_t>(y) * grid.width + x] >= kCostLethal &&
-          (grid.cellCenter(Cell{ x, y }) - p).norm() < distance)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
+  bool clear = true;
+  forEachCellNear(
+      grid, { p }, distance,
+      [&](const Cell& c, double d) {
+        clear = clear && !(d < distance && grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x] >= kCostLethal);
+      });
+  return clear;
 }
 
 size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id)

@@ -2,6 +2,8 @@
 // (per-cell step factor plus movable-object zones) that AStarPlanner searches.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -139,5 +141,37 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
 
 /** Distance (m) from p to the polygon (0 inside); a polygon of 1 or 2 points is a point or segment. */
 double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);
+
+/** Calls fn(cell, distance to footprint) for every cell whose centre lies within radius of the footprint. */
+template <typename Fn>
+void forEachCellNear(const GridGeometry& g, const std::vector<Eigen::Vector2d>& footprint, double radius, Fn fn)
+{
+  if (footprint.empty())
+  {
+    return;
+  }
+  Eigen::Vector2d lo = footprint[0], hi = footprint[0];
+  for (const auto& v : footprint)
+  {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor((lo.x() - radius - g.origin_x) / g.resolution)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((lo.y() - radius - g.origin_y) / g.resolution)));
+  const int x1 = std::min(g.width - 1, static_cast<int>(std::floor((hi.x() + radius - g.origin_x) / g.resolution)));
+  const int y1 = std::min(g.height - 1, static_cast<int>(std::floor((hi.y() + radius - g.origin_y) / g.resolution)));
+  for (int y = y0; y <= y1; ++y)
+  {
+    for (int x = x0; x <= x1; ++x)
+    {
+      const Cell c{ x, y };
+      const double d = distanceToPolygon(g.cellCenter(c), footprint);
+      if (d <= radius)
+      {
+        fn(c, d);
+      }
+    }
+  }
+}
 
 }  // namespace swipebot_planner
