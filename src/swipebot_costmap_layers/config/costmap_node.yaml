@@ -49,6 +49,11 @@ tracker:
   lidar_attach_hits: 3          #    is a surface of the object (a neighbour 0.08 m away is not)
   lidar_growth: 0.25            # m: its hits up to this far from the camera hull join the footprint (0 = off)
   lidar_segment_gap: 0.08       # m: consecutive hits closer than this are one surface
+  # A food trolley is an open frame: the camera sees its trays (in part, close up), the LIDAR its
+  # thin legs. A segment no camera hull explains, no longer than lidar_post_size, is a post and joins
+  # the nearest camera hull up to lidar_post_reach away (a vase, a box face, a wall end are wider).
+  lidar_post_size: 0.05         # m
+  lidar_post_reach: 0.5         # m (0 = off)
   # Objects do not interpenetrate: a cluster with fewer than part_ratio of the voxels of the
   # clusters of one other class within part_gap of it, and its centroid inside their joint hull,
   # is a mislabelled part of that object (a network calls a patch of a box "vase") and joins it

@@ -14,6 +14,9 @@
 #                 seconds = base_s + per_m2_s * footprint_area_m2
 #   keep_out_m  optional float >= 0, metres of extra lethal margin around the
 #               object (default 0)
+#   lidar_transparent  optional bool (default false): an open frame the LIDAR
+#               sees through (a trolley's thin legs below its trays): rays that
+#               cross an object of the class prove none of its cells free
 #   color       "#rrggbb", rviz / overlay colour
 classes:
   - id: 0
@@ -39,6 +42,7 @@ classes:
     movable: true
     fragile: false
     push_cost: {base_s: 6.0, per_m2_s: 10.0}
+    lidar_transparent: true
     color: "#4682dc"
   - id: 4
     name: glass_vase

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swipebot_costmap_layers/cloud_pipeline.h"
@@ -23,6 +24,9 @@ struct TrackerParams
   double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint,
                                      ///<    unless another object's camera hull is nearer
   double lidar_segment_gap{ 0.08 };  ///< m: consecutive hits closer than this are one segment (one surface)
+  double lidar_post_size{ 0.05 };    ///< m: a segment no surface of any camera hull, no longer than this, is a
+  double lidar_post_reach{ 0.5 };    ///<    thin post (a trolley's leg): it joins the nearest camera hull up to
+                                     ///<    lidar_post_reach (m) away (0 = off)
   double part_ratio{ 0.34 };         ///< a cluster with fewer than this fraction of the voxels of the
   double part_gap{ 0.07 };           ///< clusters of one other class within part_gap (m) of it, its centroid
                                      ///< inside their joint hull, is a mislabelled part of that object
@@ -43,8 +47,10 @@ public:
   /// sees its whole near face. Each object's footprint becomes its camera hull plus the hits of
   /// scan segments lying on it (lidar_attach_hits within lidar_attach), up to lidar_growth from the
   /// camera hull; a hit nearer to another object's camera hull is never taken (adjacent objects
-  /// keep their own footprints). Recomputed from the camera hull every scan, so it never creeps
-  /// along a wall or into a neighbour.
+  /// keep their own footprints). A thin post that is no object's surface (a segment no longer than
+  /// lidar_post_size: a food trolley's leg, while the camera sees its trays only in part) joins the
+  /// nearest camera hull up to lidar_post_reach away. Recomputed from the camera hull every scan, so
+  /// it never creeps along a wall or into a neighbour.
   void growWithScan(const ScanObservation& scan, WorldModel& world) const;
 
   /// A rigid object cannot overlap the robot: one whose camera hull the robot's disc (robot at
@@ -64,7 +70,13 @@ public:
   void mergeMislabelledParts(std::vector<Cluster>& clusters) const;
 
 private:
+  /// growWithScan for a segment (hits [first, second) of scan) that is no object's surface: when it is a thin
+  /// post, its hits join grown[o] of the nearest camera hull o within lidar_post_reach.
+  void attachPost(const ScanObservation& scan, const std::pair<std::size_t, std::size_t>& seg, const WorldModel& world,
+                  std::vector<Polygon>& grown) const;
   void refresh(TrackedObject& obj) const;  ///< state and push cost from class and feedback
+  /// Its class is lidar_transparent (an open frame): LIDAR rays through it prove none of its cells free.
+  bool lidarTransparent(const TrackedObject& obj) const;
   /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
   /// other's camera hull, become the older one.
   void mergeInterpenetrating(std::vector<TrackedObject>& objects) const;

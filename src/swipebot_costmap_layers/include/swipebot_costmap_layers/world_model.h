@@ -57,17 +57,26 @@ struct WorldModel
   std::vector<TrackedObject> objects;
   /// Scans since the last costmap update (the static layer consumes them), oldest first.
   std::deque<ScanObservation> pending_scans;
-  /// free_epoch[cell] == epoch: the cell was proven free (floor seen by the camera, or crossed by
-  /// a LIDAR ray) since the last tracker update.
+  /// free_epoch[cell] == epoch: the cell was proven free (floor seen by the camera, or the robot's
+  /// disc) since the last tracker update; lidar_free_epoch[cell] == epoch: crossed by a LIDAR ray.
   std::vector<std::uint32_t> free_epoch;
+  std::vector<std::uint32_t> lidar_free_epoch;
   std::uint32_t epoch{ 1 };
   Point2 robot;  ///< base_link position
   bool robot_valid{ false };
   double robot_radius{ 0.25 };
 
-  bool provenFree(std::size_t index) const
+  /// Proven free this epoch; with lidar false, by the camera or the robot's disc only (a LIDAR ray
+  /// passes through an open frame between its legs).
+  bool provenFree(std::size_t index, bool lidar = true) const
   {
-    return free_epoch[index] == epoch;
+    return free_epoch[index] == epoch || (lidar && lidar_free_epoch[index] == epoch);
+  }
+  /// Both evidence grids, sized to the map and cleared.
+  void resetFreeEvidence(std::size_t cells)
+  {
+    free_epoch.assign(cells, 0);
+    lidar_free_epoch.assign(cells, 0);
   }
   /// True when (x, y) lies within robot_radius of the robot (its own footprint: never an obstacle).
   bool inRobotFootprint(double x, double y) const

@@ -96,7 +96,7 @@ void Layer::initialize(LayeredCostmap* parent, const std::string& name, const Pa
 void LayeredCostmap::resizeMap(int size_x, int size_y, double resolution, double origin_x, double origin_y)
 {
   master_.resize(size_x, size_y, resolution, origin_x, origin_y);
-  world_.free_epoch.assign(master_.numCells(), 0);
+  world_.resetFreeEvidence(master_.numCells());
   for (const auto& layer : layers_)
   {
     layer->matchSize();
@@ -143,7 +143,7 @@ void LayeredCostmap::reset()
   master_.reset();
   world_.objects.clear();
   world_.pending_scans.clear();
-  std::fill(world_.free_epoch.begin(), world_.free_epoch.end(), 0);
+  world_.resetFreeEvidence(master_.numCells());
   for (const auto& layer : layers_)
   {
     layer->reset();

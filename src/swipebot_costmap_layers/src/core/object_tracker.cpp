@@ -22,6 +22,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameters lidar_attach, lidar_growth must be >= 0, lidar_segment_gap > 0");
   }
+  if (!(lidar_post_size >= 0.0 && lidar_post_reach >= 0.0))
+  {
+    throw std::invalid_argument("tracker parameters lidar_post_size, lidar_post_reach must be >= 0");
+  }
   if (lidar_attach_hits < 1)
   {
     throw std::invalid_argument("tracker parameter lidar_attach_hits must be >= 1");
@@ -60,15 +64,22 @@ void ObjectTracker::refresh(TrackedObject& obj) const
   }
 }
 
+bool ObjectTracker::lidarTransparent(const TrackedObject& obj) const
+{
+  const swipebot_msgs::SemanticClass* cls = classes_ ? classes_->find(obj.class_id) : nullptr;
+  return cls && cls->lidar_transparent;
+}
+
 double ObjectTracker::freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const
 {
   // Interior cells only (one cell in from the hull): depth rays and LIDAR rays graze the edges.
   std::size_t total = 0;
   std::size_t free = 0;
+  const bool lidar = !lidarTransparent(obj);
   auto count = [&](int i, int j)
   {
     ++total;
-    free += world.provenFree(grid.index(i, j)) ? 1 : 0;
+    free += world.provenFree(grid.index(i, j), lidar) ? 1 : 0;
   };
   rasterizePolygon(grid, obj.footprint, -grid.resolution(), count);
   if (total == 0)
@@ -329,6 +340,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
       pts.insert(pts.end(), clusters[part].hull.begin(), clusters[part].hull.end());
     }
     const Point2 inner = polygonCentroid(obj.observed);
+    const bool lidar = !lidarTransparent(obj);
     for (const Point2& v : obj.observed)
     {
       const double dx = inner.x - v.x;
@@ -336,7 +348,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
       const double len = std::hypot(dx, dy);
       const double step = len > 1.5 * grid.resolution() ? 1.5 * grid.resolution() / len : 0.0;
       int i, j;
-      if (grid.worldToMap(v.x + step * dx, v.y + step * dy, i, j) && !world.provenFree(grid.index(i, j)))
+      if (grid.worldToMap(v.x + step * dx, v.y + step * dy, i, j) && !world.provenFree(grid.index(i, j), lidar))
       {
         pts.push_back(v);
       }
@@ -400,7 +412,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   ++world.epoch;
   if (world.epoch == 0)
   {
-    std::fill(world.free_epoch.begin(), world.free_epoch.end(), 0);
+    world.resetFreeEvidence(world.free_epoch.size());
     world.epoch = 1;
   }
 }
@@ -498,6 +510,7 @@ void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world)
     }
     if (std::find(attached.begin(), attached.end(), true) == attached.end())
     {
+      attachPost(scan, seg, world, grown);
       continue;
     }
     for (std::size_t k = seg.first; k < seg.second; ++k)
@@ -537,6 +550,43 @@ void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world)
     }
     obj.footprint = grown[o].size() > obj.observed.size() ? convexHull(std::move(grown[o])) : obj.observed;
     refresh(obj);
+  }
+}
+
+void ObjectTracker::attachPost(const ScanObservation& scan, const std::pair<std::size_t, std::size_t>& seg,
+                               const WorldModel& world, std::vector<Polygon>& grown) const
+{
+  if (params_.lidar_post_reach <= 0.0)
+  {
+    return;
+  }
+  for (std::size_t a = seg.first; a < seg.second; ++a)
+  {
+    for (std::size_t b = a + 1; b < seg.second; ++b)
+    {
+      if (std::hypot(scan.ends[a].x - scan.ends[b].x, scan.ends[a].y - scan.ends[b].y) > params_.lidar_post_size)
+      {
+        return;  // a surface, not a post
+      }
+    }
+  }
+  const Point2& p = scan.ends[seg.first];
+  std::size_t best = world.objects.size();
+  double best_d = params_.lidar_post_reach;
+  for (std::size_t o = 0; o < world.objects.size(); ++o)
+  {
+    const Polygon& hull = world.objects[o].observed;
+    const double d = hull.empty() ? 1e300 : distanceToPolygon(hull, p.x, p.y);
+    if (d <= best_d)
+    {
+      best = o;
+      best_d = d;
+    }
+  }
+  if (best < world.objects.size())
+  {
+    grown[best].insert(grown[best].end(), scan.ends.begin() + static_cast<std::ptrdiff_t>(seg.first),
+                       scan.ends.begin() + static_cast<std::ptrdiff_t>(seg.second));
   }
 }
 

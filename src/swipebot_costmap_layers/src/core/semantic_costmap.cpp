@@ -113,7 +113,8 @@ void SemanticCostmap::addScan(const ScanInput& scan)
     const double free_reach = obs.hit.back() ? std::max(0.0, reach - kFreeMarginCells * grid.resolution()) : reach;
     int ei, ej;
     grid.worldToMap(scan.sensor_x + free_reach * std::cos(a), scan.sensor_y + free_reach * std::sin(a), ei, ej);
-    raytraceLine(grid, oi, oj, ei, ej, max_cells, [&](int i, int j) { world.free_epoch[grid.index(i, j)] = epoch; });
+    raytraceLine(grid, oi, oj, ei, ej, max_cells,
+                 [&](int i, int j) { world.lidar_free_epoch[grid.index(i, j)] = epoch; });
   }
   tracker_.growWithScan(obs, world);
   last_scan_ = obs;

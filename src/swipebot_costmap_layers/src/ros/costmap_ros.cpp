@@ -78,6 +78,8 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   t.lidar_attach_hits = p.param("tracker/lidar_attach_hits", t.lidar_attach_hits);
   t.lidar_growth = p.param("tracker/lidar_growth", t.lidar_growth);
   t.lidar_segment_gap = p.param("tracker/lidar_segment_gap", t.lidar_segment_gap);
+  t.lidar_post_size = p.param("tracker/lidar_post_size", t.lidar_post_size);
+  t.lidar_post_reach = p.param("tracker/lidar_post_reach", t.lidar_post_reach);
   t.part_ratio = p.param("tracker/part_ratio", t.part_ratio);
   t.part_gap = p.param("tracker/part_gap", t.part_gap);
   c.validate();

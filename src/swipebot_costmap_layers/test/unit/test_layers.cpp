@@ -288,6 +288,47 @@ TEST(Tracker, LidarCompletesAPartlySeenObjectButNotItsNeighbours)
   EXPECT_EQ(s.cost(0.0, 0.48), kLethalObstacle) << "the unseen neighbour is an unknown obstacle";
 }
 
+TEST(Tracker, AThinPostBesideAnObjectIsItsLegNotAnObstacle)
+{
+  // A food trolley seen in part: the camera sees a tray (label 3), the LIDAR also one of its legs 0.25 m
+  // beside it. Controls: a 0.12 m column (a vase's width) as near, and a post 0.7 m away, stay obstacles.
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { box(1.5, -0.2, 1.9, 0.2, 0.45, 3), wall(1.7, 0.45, 1.724, 0.474), wall(1.7, -0.57, 1.82, -0.45),
+                  wall(1.7, 0.9, 1.724, 0.924) };
+  s.see(scene);
+  s.scan(scene);
+  s.costmap.update();
+  ASSERT_EQ(s.costmap.objects().size(), 1u);
+  const auto staticCost = [&](double x, double y)
+  {
+    int i, j;
+    s.costmap.master().worldToMap(x, y, i, j);
+    return s.static_layer->grid()->cost(i, j);
+  };
+  double max_y = -1e9;
+  for (const Point2& v : s.costmap.objects()[0].footprint)
+  {
+    max_y = std::max(max_y, v.y);
+  }
+  EXPECT_NEAR(max_y, 0.45, 0.03) << "the leg joins the footprint";
+  EXPECT_EQ(staticCost(1.71, 0.455), kFreeSpace) << "the leg is the object's, not an unknown obstacle";
+  EXPECT_EQ(staticCost(1.71, -0.455), kLethalObstacle) << "a column as wide as a vase is no leg";
+  EXPECT_EQ(staticCost(1.71, 0.905), kLethalObstacle) << "a post beyond lidar_post_reach is no leg";
+
+  TrackerParams off;
+  off.lidar_post_reach = 0.0;
+  CostmapParams p;
+  p.tracker = off;
+  test::Stack control(p);
+  control.see(scene);
+  control.scan(scene);
+  control.costmap.update();
+  int i, j;
+  control.costmap.master().worldToMap(1.71, 0.455, i, j);
+  EXPECT_EQ(control.static_layer->grid()->cost(i, j), kLethalObstacle) << "control: with the rule off, a lethal post";
+}
+
 TEST(StaticLayer, GrazingRaysDoNotEraseAWall)
 {
   // A corridor wall seen at shallow angles: each ray passes through the wall's cells just before

@@ -244,6 +244,35 @@ TEST(Tracker, UnseenObjectsStayUntilTheirCellsAreSeenFree)
   EXPECT_TRUE(s.costmap.objects().empty());
 }
 
+TEST(Tracker, LidarRaysThroughAnOpenFrameDoNotEraseIt)
+{
+  // A food trolley (lidar_transparent) and, as the control, a box: each seen, then out of the camera's view
+  // while LIDAR rays cross its cells (the scene without it: rays pass between a trolley's legs).
+  for (const std::uint32_t label : { 3u, 1u })
+  {
+    test::Stack s;
+    synthetic::Scene scene;
+    scene.boxes = { box(1.6, -0.2, 2.0, 0.2, 0.2, label) };
+    s.see(scene);
+    ASSERT_EQ(s.costmap.objects().size(), 1u);
+    synthetic::Scene away;  // nothing at the LIDAR's height; the camera looks the other way
+    away.robot_yaw = M_PI / 2;
+    for (int k = 0; k < 3; ++k)
+    {
+      s.scan(away);
+      s.see(away);
+    }
+    if (label == 3u)
+    {
+      EXPECT_EQ(s.costmap.objects().size(), 1u) << "a trolley is not proven gone by the LIDAR";
+    }
+    else
+    {
+      EXPECT_TRUE(s.costmap.objects().empty()) << "control: a box whose cells the LIDAR crosses is gone";
+    }
+  }
+}
+
 TEST(Tracker, PartialViewKeepsTheObjectExtent)
 {
   test::Stack s;

@@ -41,6 +41,7 @@ struct SemanticClass
   bool fragile{ false };
   PushCostModel push_cost;
   double keep_out_m{ 0.0 };                          ///< extra lethal margin around objects, metres
+  bool lidar_transparent{ false };                   ///< an open frame: LIDAR rays through it prove nothing free
   std::array<std::uint8_t, 3> color{ { 0, 0, 0 } };  ///< RGB
 };
 

@@ -13,7 +13,7 @@ namespace swipebot_msgs
 namespace
 {
 const std::set<std::string> kRequired = { "id", "name", "movable", "fragile", "push_cost", "color" };
-const std::set<std::string> kOptional = { "keep_out_m" };
+const std::set<std::string> kOptional = { "keep_out_m", "lidar_transparent" };
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what)
 {
@@ -91,7 +91,7 @@ SemanticClass parseClass(const std::string& source, std::size_t index, const YAM
     const std::string key = kv.first.as<std::string>();
     if (!kRequired.count(key) && !kOptional.count(key))
       fail(source, prefix + "." + key,
-           "unknown key (allowed: id, name, movable, fragile, push_cost, color, keep_out_m)");
+           "unknown key (allowed: id, name, movable, fragile, push_cost, color, keep_out_m, lidar_transparent)");
   }
   for (const auto& key : { "id", "name", "movable", "fragile", "push_cost", "color" })
     if (!entry[key])
@@ -131,6 +131,8 @@ SemanticClass parseClass(const std::string& source, std::size_t index, const YAM
 
   if (entry["keep_out_m"])
     cls.keep_out_m = parseNonNegative(source, prefix + ".keep_out_m", entry["keep_out_m"]);
+  if (entry["lidar_transparent"])
+    cls.lidar_transparent = parseBool(source, prefix + ".lidar_transparent", entry["lidar_transparent"]);
   cls.color = parseColor(source, prefix + ".color", entry["color"]);
   return cls;
 }

@@ -22,7 +22,7 @@ IGNORE_LABEL = 255
 _NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 _COLOR_RE = re.compile(r"^#[0-9a-fA-F]{6}$")
 _REQUIRED = ("id", "name", "movable", "fragile", "push_cost", "color")
-_OPTIONAL = ("keep_out_m",)
+_OPTIONAL = ("keep_out_m", "lidar_transparent")
 _PUSH_COST_KEYS = ("base_s", "per_m2_s")
 
 
@@ -50,6 +50,7 @@ class SemanticClass:
     push_cost: PushCostModel
     color: tuple[int, int, int]
     keep_out_m: float = 0.0
+    lidar_transparent: bool = False  # an open frame: LIDAR rays through it prove none of its cells free
 
     @property
     def color_hex(self) -> str:
@@ -168,8 +169,11 @@ def _parse_class(source: str, index: int, entry: Any) -> SemanticClass:
     _expect(source, prefix + ".keep_out_m", keep_out, (int, float), "a number >= 0")
     if not keep_out >= 0:
         raise _fail(source, prefix + ".keep_out_m", "expected a number >= 0, got %r" % keep_out)
+    transparent = _expect(
+        source, prefix + ".lidar_transparent", entry.get("lidar_transparent", False), (bool,), "true or false"
+    )
     color = _parse_color(source, prefix + ".color", entry["color"])
-    return SemanticClass(class_id, name, movable, fragile, PushCostModel(**values), color, float(keep_out))
+    return SemanticClass(class_id, name, movable, fragile, PushCostModel(**values), color, float(keep_out), transparent)
 
 
 def parse_semantic_classes(data: Any, source: str = "<memory>") -> SemanticClasses:

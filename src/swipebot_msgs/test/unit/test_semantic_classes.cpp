@@ -54,6 +54,9 @@ TEST(SemanticClasses, ShippedFileLoads)
   EXPECT_TRUE(vase->fragile);
   EXPECT_FALSE(vase->movable);
   EXPECT_GT(vase->keep_out_m, 0.0);
+  EXPECT_FALSE(vase->lidar_transparent);
+  ASSERT_NE(classes.findByName("food_trolley"), nullptr);
+  EXPECT_TRUE(classes.findByName("food_trolley")->lidar_transparent);
   EXPECT_EQ(classes.find(vase->id), vase);
   EXPECT_EQ(classes.find(200), nullptr);
   for (const char* name : { "background", "box", "trash_can", "food_trolley", "glass_vase" })

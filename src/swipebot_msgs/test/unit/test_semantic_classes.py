@@ -47,6 +47,7 @@ def test_shipped_file_loads():
     assert classes.by_name("box").movable and not classes.by_name("box").fragile
     vase = classes.by_name("glass_vase")
     assert vase.fragile and not vase.movable and vase.keep_out_m > 0
+    assert classes.by_name("food_trolley").lidar_transparent and not vase.lidar_transparent
     assert classes.num_classes == 5
     assert classes.by_id(vase.id) is vase
 
@@ -85,6 +86,7 @@ def test_push_cost_and_colour():
         (box(colour="#ffffff"), "classes[1].colour: unknown key"),
         (box(fragile=True), "classes[1].fragile: a fragile class cannot be movable"),
         (box(keep_out_m=-0.1), "classes[1].keep_out_m: expected a number >= 0"),
+        (box(lidar_transparent=1), "classes[1].lidar_transparent: expected true or false"),
     ],
 )
 def test_errors_name_the_key(entry, message):
