@@ -82,6 +82,7 @@ class SystemTest(unittest.TestCase):
     def test_no_fragile_contact(self):
         self.assertIsNotNone(self.metrics)
         self.assertEqual(self.metrics.fragile_contacts, 0, [c for c in self.record.contacts if c.fragile][:5])
+        self.assertEqual(self.metrics.fragile_moved, 0, "a fragile object was knocked (by an object pushed into it)")
 
     def test_feedback(self):
         if ARGS.feedback is None:

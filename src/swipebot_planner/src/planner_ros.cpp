@@ -655,7 +655,7 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   {
     return;
   }
-  jams_.addJam(object.id, ahead);
+  jams_.avoid(object.id, ahead);
   push_dirs_.erase(object.id);
   lined_up_.erase(object.id);
   force_replan_ = true;
@@ -771,6 +771,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
+    if (push_dirs_.count(stalled->id))
+    {
+      jams_.avoid(stalled->id, push_dirs_[stalled->id]);  // it moved another way than pushed: not that way either
+    }
   }
   else if (stalled && heldByObstacle(*stalled, heading) && jams_.blocked(stalled->id, heading))
   {

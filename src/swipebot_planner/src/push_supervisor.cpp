@@ -372,17 +372,21 @@ void JamMemory::configure(double jam_distance, int max_jams)
 void JamMemory::reset()
 {
   start_.clear();
+  lap_.clear();
   jams_.clear();
+  jam_count_.clear();
 }
 
 void JamMemory::pushing(uint32_t id, const Eigen::Vector2d& centroid)
 {
   start_.emplace(id, centroid);
+  lap_.emplace(id, centroid);
 }
 
 void JamMemory::notPushing()
 {
   start_.clear();
+  lap_.clear();
 }
 
 bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* moved)
@@ -399,6 +403,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
     return false;
   }
   start_.erase(start);
+  lap_.erase(id);
   if (!(shift.norm() >= jam_distance_) || !jamsLeft(id))
   {
     return false;
@@ -410,6 +415,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
 bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 {
   start_.erase(id);
+  lap_.erase(id);
   if (!jamsLeft(id))
   {
     return false;
@@ -420,27 +426,34 @@ bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 
 bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
 {
-  const auto start = start_.find(id);
-  if (start == start_.end() || !(distance > 0.0) || !jamsLeft(id))
+  const auto lap = lap_.find(id);
+  if (lap == lap_.end() || !(distance > 0.0) || !jamsLeft(id))
   {
     return false;
   }
-  const Eigen::Vector2d shift = centroid - start->second;
+  const Eigen::Vector2d shift = centroid - lap->second;
   if (!(shift.norm() >= distance))
   {
     return false;
   }
   *direction = shift.normalized();
-  start->second = centroid;
+  lap->second = centroid;
   return true;
 }
 
 bool JamMemory::jamsLeft(uint32_t id) const
 {
-  return static_cast<int>(jammed(id).size()) < max_jams_;
+  const auto count = jam_count_.find(id);
+  return (count == jam_count_.end() ? 0 : count->second) < max_jams_;
 }
 
 void JamMemory::addJam(uint32_t id, const Eigen::Vector2d& direction)
+{
+  jams_[id].push_back(direction);
+  ++jam_count_[id];
+}
+
+void JamMemory::avoid(uint32_t id, const Eigen::Vector2d& direction)
 {
   jams_[id].push_back(direction);
 }

@@ -21,6 +21,7 @@ from collections.abc import Sequence
 import numpy as np
 
 PUSH_THRESHOLD_M = 0.05
+FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
 """An object whose centroid moved further than this counts as pushed."""
 
 
@@ -111,6 +112,12 @@ def pushed_objects(start: dict[str, ObjectPose], end: dict[str, ObjectPose], thr
 def fragile_contacts(contacts: Sequence[Contact]) -> int:
     """Number of distinct fragile objects touched."""
     return len({c.object_name for c in contacts if c.fragile})
+
+
+def fragile_moved(start: dict[str, ObjectPose], end: dict[str, ObjectPose], threshold: float = FRAGILE_MOVED_M) -> int:
+    """Number of fragile objects displaced more than threshold (m) by anything: the robot (fragile_contacts) or an
+    object it pushed into them (which the robot's own contacts do not show)."""
+    return sum(1 for name, d in displacements(start, end).items() if start[name].fragile and d > threshold)
 
 
 def unmovable_contacts(contacts: Sequence[Contact], objects: dict[str, ObjectPose]) -> int:
@@ -212,6 +219,7 @@ class RunMetrics:
     ins: float
     path_efficiency: float
     effort_efficiency: float
+    fragile_moved: int = 0
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -239,6 +247,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         ins=round(score, 4),
         path_efficiency=round(path_eff, 4),
         effort_efficiency=round(effort_eff, 4),
+        fragile_moved=fragile_moved(record.objects_start, record.objects_end),
     )
 
 
@@ -269,6 +278,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "mean_path_length_m": float(np.mean([r.path_length_m for r in ok])) if ok else None,
                 "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
                 "fragile_contacts": int(sum(r.fragile_contacts for r in items)),
+                "fragile_moved": int(sum(r.fragile_moved for r in items)),
                 "mean_ins": float(np.mean([r.ins for r in items])),
             }
         )
@@ -278,16 +288,16 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | mean time to goal (s)"
-        " | mean path (m) | pushes/run | fragile contacts | mean INS |"
+        " | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS |"
     )
-    lines = [head, "|" + "---|" * 11]
+    lines = [head, "|" + "---|" * 12]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %.2f | %d | %.3f |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %.2f | %d | %d | %.3f |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -301,6 +311,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 fmt(s["mean_path_length_m"], "%.2f"),
                 s["mean_objects_pushed"],
                 s["fragile_contacts"],
+                s.get("fragile_moved", 0),
                 s["mean_ins"],
             )
         )

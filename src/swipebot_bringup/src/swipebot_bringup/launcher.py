@@ -561,7 +561,8 @@ class Bringup:
             picture = None
         outcome = "SUCCEEDED" if record.success else "FAILED"
         print(
-            "bringup: %s %s: %s; time to goal %s s, path %.2f m, pushed [%s], fragile contacts %d, INS %.3f"
+            "bringup: %s %s: %s; time to goal %s s, path %.2f m, pushed [%s], fragile contacts %d, fragile moved %d,"
+            " INS %.3f"
             % (
                 outcome,
                 self.opts.scenario,
@@ -570,6 +571,7 @@ class Bringup:
                 m.path_length_m,
                 m.pushed,
                 m.fragile_contacts,
+                m.fragile_moved,
                 m.ins,
             ),
             flush=True,

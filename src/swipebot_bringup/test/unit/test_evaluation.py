@@ -46,6 +46,18 @@ def test_ins_formula():
     assert m.effort_efficiency == pytest.approx(140 / 141, abs=1e-4)
     assert m.ins == pytest.approx(0.5 * 5 / 7 + 0.5 * 140 / 141, abs=1e-4)
     assert m.objects_pushed == 1 and m.fragile_contacts == 0
+    assert m.fragile_moved == 0  # the vase moved 1 cm only
+
+
+def test_a_fragile_object_knocked_by_a_pushed_one_counts_as_moved():
+    end = record().objects_end
+    end["vase"] = ev.ObjectPose("vase", "glass_vase", 5.3, 5.0, mass=1.0, fragile=True, movable=False)
+    m = ev.metrics(record(objects_end=end))
+    assert m.fragile_contacts == 0, "the robot never touched it"
+    assert m.fragile_moved == 1
+    summary = ev.summarize([m])
+    assert summary[0]["fragile_moved"] == 1
+    assert "| fragile moved |" in ev.markdown_table(summary)
 
 
 def test_failure_scores_zero_and_fragile_contacts_count():

@@ -145,7 +145,9 @@ private:
  * what differs is that a light object moved before it stalled (against a wall or a neighbour the camera
  * could not see past it), while a too-heavy one never did — unless something right ahead of it held it from
  * the start (blocked). A jam is remembered as the direction the object
- * moved, so that the next push of it goes another way (pushDirection's jammed directions).
+ * moved, so that the next push of it goes another way (pushDirection's jammed directions). A push redirected
+ * because it drove the object ahead along the plan (movedFar) is remembered the same way but is no jam: it
+ * does not count towards max_jams, and the push it ends keeps its start (a stall right after it moved far).
  */
 class JamMemory
 {
@@ -175,12 +177,16 @@ public:
   /**
    * While pushing id: true once its centroid has moved distance since this push began (or since the last true),
    * with direction the unit direction it moved, and fewer than max_jams jams so far. The caller decides whether
-   * that is a push driving the object ahead instead of out of the way (addJam) or one to carry on with.
+   * that is a push driving the object ahead instead of out of the way (avoid) or one to carry on with. The
+   * start that stalled() measures from stays where this push began.
    */
   bool movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction);
-  /** Remember direction (unit) as a jammed push of id, like a stall after it moved. */
+  /** Remember direction (unit) as a jammed push of id, like a stall after it moved (counts towards max_jams). */
   void addJam(uint32_t id, const Eigen::Vector2d& direction);
-  /** Unit directions of the jams of id so far (empty when none). */
+  /** Remember direction (unit) as one not to push id in again, without counting a jam (a redirected push, the
+   *  push direction of a jam that moved the object another way). */
+  void avoid(uint32_t id, const Eigen::Vector2d& direction);
+  /** Unit directions not to push id in again: its jams and avoided directions so far (empty when none). */
   const std::vector<Eigen::Vector2d>& jammed(uint32_t id) const;
 
 private:
@@ -189,8 +195,10 @@ private:
 
   double jam_distance_;
   int max_jams_;
-  std::map<uint32_t, Eigen::Vector2d> start_;
-  std::map<uint32_t, std::vector<Eigen::Vector2d>> jams_;
+  std::map<uint32_t, Eigen::Vector2d> start_;              // centroid where the current push of the object began
+  std::map<uint32_t, Eigen::Vector2d> lap_;                // ... or where movedFar last returned true
+  std::map<uint32_t, std::vector<Eigen::Vector2d>> jams_;  // directions not to push in again
+  std::map<uint32_t, int> jam_count_;                      // jams among them (addJam, stalled, blocked)
 };
 
 }  // namespace swipebot_planner

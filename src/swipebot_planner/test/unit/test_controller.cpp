@@ -497,3 +497,23 @@ TEST(JamMemory, AnObjectDrivenAheadAlongThePlanIsMovedFar)
   jams.addJam(7, ahead);
   EXPECT_FALSE(jams.movedFar(7, Eigen::Vector2d(9.0, 0.0), 1.0, &ahead)) << "max_jams used up";
 }
+
+TEST(JamMemory, AStallRightAfterARedirectIsAJamAndTheRedirectIsNone)
+{
+  // Driven 1 m ahead along the plan (movedFar), redirected (avoid), and the current, already high against the
+  // wall ahead, stalls the push 0.3 s later: the object moved 1 m in this push, so it is jammed, not too heavy.
+  JamMemory jams(0.2, 1);
+  Eigen::Vector2d ahead;
+  jams.pushing(7, Eigen::Vector2d(2.0, 0.0));
+  ASSERT_TRUE(jams.movedFar(7, Eigen::Vector2d(3.0, 0.0), 1.0, &ahead));
+  jams.avoid(7, ahead);
+  jams.pushing(7, Eigen::Vector2d(3.0, 0.0));  // still the same push: its start stays at 2.0
+  double moved = -1.0;
+  EXPECT_TRUE(jams.stalled(7, Eigen::Vector2d(3.02, 0.0), &moved)) << "the redirect used up no jam";
+  EXPECT_NEAR(moved, 1.02, 1e-9);
+  EXPECT_EQ(jams.jammed(7).size(), 2u) << "both directions are avoided";
+  jams.pushing(7, Eigen::Vector2d(3.02, 0.0));
+  EXPECT_FALSE(jams.stalled(7, Eigen::Vector2d(3.5, 0.0))) << "max_jams 1 used up by the jam: too heavy now";
+  jams.avoid(7, Eigen::Vector2d(0.0, 1.0));
+  EXPECT_EQ(jams.jammed(7).size(), 3u);
+}
