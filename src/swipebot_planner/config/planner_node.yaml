@@ -33,6 +33,9 @@ push_jam_distance: 0.2          # m: a push that stalls (current or progress) af
                                 #   since the push began is a jam (driven into something unseen), not a too-heavy object:
                                 #   back off and push it another way (never within 45 degrees of a jammed direction)
 push_max_jams: 2                # jams per object before its next stall counts as too heavy after all
+push_max_jams_moved: 4          # the same for an object that moved push_jam_distance in a push of this goal: it is light
+                                #   enough, so its stalls without moving are jams too (wedged: something unseen holds
+                                #   it that way) until these run out; then it is reported too heavy after all
 push_redirect_distance: 1.0     # m: an object pushed this far in one push with the plan still through it is driven
                                 #   ahead, not out of the way: when another face within 90 degrees pushes clear,
                                 #   push it that way, like after a jam (0 = off; counts towards push_max_jams)

@@ -45,10 +45,11 @@ std::string NodeParams::validate() const
     return "push_run_up, push_snap_angle, push_sweep_distance and push_wall_clearance must be >= 0, "
            "push_lateral_tolerance > 0";
   }
-  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || !(push_redirect_distance >= 0.0) ||
-      !(push_block_distance >= 0.0))
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || push_max_jams_moved < 0 ||
+      !(push_redirect_distance >= 0.0) || !(push_block_distance >= 0.0))
   {
-    return "push_jam_distance must be > 0, push_max_jams, push_redirect_distance and push_block_distance >= 0";
+    return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_redirect_distance and "
+           "push_block_distance >= 0";
   }
   return "";
 }
@@ -92,6 +93,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_sweep_distance", n.push_sweep_distance);
   get("push_jam_distance", n.push_jam_distance);
   get("push_max_jams", n.push_max_jams);
+  get("push_max_jams_moved", n.push_max_jams_moved);
   get("push_redirect_distance", n.push_redirect_distance);
   get("push_block_distance", n.push_block_distance);
   SearchGridParams& g = c.grid;
@@ -218,7 +220,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     approach_planner_(config.astar),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
-    jams_(config.node.push_jam_distance, config.node.push_max_jams)
+    jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved)
 {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
@@ -779,6 +781,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   else if (stalled && heldByObstacle(*stalled, heading) && jams_.blocked(stalled->id, heading))
   {
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
+  }
+  else if (stalled && jams_.wedged(stalled->id, heading))
+  {
+    std::snprintf(jam, sizeof(jam), "object %u wedged (it moved under an earlier push: not too heavy)", stalled->id);
   }
   else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object) &&
            latchedFor(decision_.pushed_object, now) >= config_.supervisor.oscillation_timeout)

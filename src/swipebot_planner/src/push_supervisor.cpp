@@ -358,14 +358,16 @@ Decision PushSupervisor::update(const Observation& obs)
   return classify(obs);
 }
 
-JamMemory::JamMemory(double jam_distance, int max_jams) : jam_distance_(jam_distance), max_jams_(max_jams)
+JamMemory::JamMemory(double jam_distance, int max_jams, int max_jams_moved)
 {
+  configure(jam_distance, max_jams, max_jams_moved);
 }
 
-void JamMemory::configure(double jam_distance, int max_jams)
+void JamMemory::configure(double jam_distance, int max_jams, int max_jams_moved)
 {
   jam_distance_ = jam_distance;
   max_jams_ = max_jams;
+  max_jams_moved_ = max_jams_moved < 0 ? max_jams : max_jams_moved;
   reset();
 }
 
@@ -375,12 +377,17 @@ void JamMemory::reset()
   lap_.clear();
   jams_.clear();
   jam_count_.clear();
+  moved_.clear();
 }
 
 void JamMemory::pushing(uint32_t id, const Eigen::Vector2d& centroid)
 {
-  start_.emplace(id, centroid);
+  const auto start = start_.emplace(id, centroid).first;
   lap_.emplace(id, centroid);
+  if ((centroid - start->second).norm() >= jam_distance_)
+  {
+    moved_.insert(id);
+  }
 }
 
 void JamMemory::notPushing()
@@ -404,6 +411,10 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
   }
   start_.erase(start);
   lap_.erase(id);
+  if (shift.norm() >= jam_distance_)
+  {
+    moved_.insert(id);
+  }
   if (!(shift.norm() >= jam_distance_) || !jamsLeft(id))
   {
     return false;
@@ -422,6 +433,23 @@ bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
   }
   addJam(id, direction);
   return true;
+}
+
+bool JamMemory::wedged(uint32_t id, const Eigen::Vector2d& direction)
+{
+  start_.erase(id);
+  lap_.erase(id);
+  if (!movedBefore(id) || !jamsLeft(id))
+  {
+    return false;
+  }
+  addJam(id, direction);
+  return true;
+}
+
+bool JamMemory::movedBefore(uint32_t id) const
+{
+  return moved_.count(id) > 0;
 }
 
 bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double distance, Eigen::Vector2d* direction)
@@ -444,7 +472,7 @@ bool JamMemory::movedFar(uint32_t id, const Eigen::Vector2d& centroid, double di
 bool JamMemory::jamsLeft(uint32_t id) const
 {
   const auto count = jam_count_.find(id);
-  return (count == jam_count_.end() ? 0 : count->second) < max_jams_;
+  return (count == jam_count_.end() ? 0 : count->second) < (movedBefore(id) ? max_jams_moved_ : max_jams_);
 }
 
 void JamMemory::addJam(uint32_t id, const Eigen::Vector2d& direction)

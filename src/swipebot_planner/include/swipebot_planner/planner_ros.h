@@ -55,6 +55,7 @@ struct NodeParams
   double push_sweep_distance = 0.5;       // m: a face whose push drives the object into an obstacle this soon loses
   double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
   int push_max_jams = 2;                  // jams per object (each pushes it another way next) before too heavy
+  int push_max_jams_moved = 4;            // the same for an object that moved push_jam_distance in a push
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   std::string validate() const;

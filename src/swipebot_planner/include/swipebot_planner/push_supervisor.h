@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -153,12 +154,15 @@ class JamMemory
 {
 public:
   /** jam_distance: m the object's centroid must have moved since its push began for a stall to be a jam;
-   *  max_jams: jams per object before a stall counts as too heavy after all (0 = every stall is too heavy). */
-  JamMemory(double jam_distance = 0.2, int max_jams = 2);
-  void configure(double jam_distance, int max_jams);
+   *  max_jams: jams per object before a stall counts as too heavy after all (0 = every stall is too heavy);
+   *  max_jams_moved: the same for an object that has moved jam_distance in a push of this goal (it is light
+   *  enough: its stalls are jams, see wedged()); -1 = max_jams. */
+  JamMemory(double jam_distance = 0.2, int max_jams = 2, int max_jams_moved = -1);
+  void configure(double jam_distance, int max_jams, int max_jams_moved = -1);
   /** Forget everything (new goal). */
   void reset();
-  /** While pushing object id: its centroid when this push began is kept (the first call since the push began). */
+  /** While pushing object id: its centroid when this push began is kept (the first call since the push began);
+   *  once it is jam_distance from there, the object has moved under a push of this goal (movedBefore). */
   void pushing(uint32_t id, const Eigen::Vector2d& centroid);
   /** Not pushing (any more): the next push of any object begins afresh. */
   void notPushing();
@@ -174,6 +178,15 @@ public:
    * counts as too heavy after all. Call after stalled() returned false.
    */
   bool blocked(uint32_t id, const Eigen::Vector2d& direction);
+  /**
+   * A push of id along direction (unit) stalled without moving it, and nothing is seen right ahead of it: true when
+   * it moved jam_distance under an earlier push of this goal (so it is not too heavy: something unseen holds it
+   * this way, it is wedged) and jams are left (max_jams_moved), remembering direction as a jam; false when the
+   * stall counts as too heavy. Call after stalled() and blocked() returned false.
+   */
+  bool wedged(uint32_t id, const Eigen::Vector2d& direction);
+  /** id moved at least jam_distance within one push of this goal. */
+  bool movedBefore(uint32_t id) const;
   /**
    * While pushing id: true once its centroid has moved distance since this push began (or since the last true),
    * with direction the unit direction it moved, and fewer than max_jams jams so far. The caller decides whether
@@ -195,10 +208,12 @@ private:
 
   double jam_distance_;
   int max_jams_;
+  int max_jams_moved_;
   std::map<uint32_t, Eigen::Vector2d> start_;              // centroid where the current push of the object began
   std::map<uint32_t, Eigen::Vector2d> lap_;                // ... or where movedFar last returned true
   std::map<uint32_t, std::vector<Eigen::Vector2d>> jams_;  // directions not to push in again
-  std::map<uint32_t, int> jam_count_;                      // jams among them (addJam, stalled, blocked)
+  std::map<uint32_t, int> jam_count_;                      // jams among them (addJam, stalled, blocked, wedged)
+  std::set<uint32_t> moved_;                               // objects that moved jam_distance in a push
 };
 
 }  // namespace swipebot_planner

@@ -517,3 +517,31 @@ TEST(JamMemory, AStallRightAfterARedirectIsAJamAndTheRedirectIsNone)
   jams.avoid(7, Eigen::Vector2d(0.0, 1.0));
   EXPECT_EQ(jams.jammed(7).size(), 3u);
 }
+
+TEST(JamMemory, AnObjectThatMovedBeforeIsWedgedNotTooHeavyUntilItsJamsRunOut)
+{
+  JamMemory jams(0.2, 1, 3);
+  const Eigen::Vector2d up(0.0, 1.0);
+  // Never moved: a stall without an obstacle ahead is too heavy at once.
+  jams.pushing(2, Eigen::Vector2d(1.0, 0.0));
+  EXPECT_FALSE(jams.stalled(2, Eigen::Vector2d(1.02, 0.0)));
+  EXPECT_FALSE(jams.wedged(2, up)) << "a heavy object never moved";
+  EXPECT_FALSE(jams.movedBefore(2));
+  // Object 5 moved 0.5 m in a push that ended without a stall (the way opened), then stalls where it is.
+  jams.pushing(5, Eigen::Vector2d(2.0, 0.0));
+  jams.pushing(5, Eigen::Vector2d(2.5, 0.0));
+  EXPECT_TRUE(jams.movedBefore(5));
+  jams.notPushing();
+  jams.pushing(5, Eigen::Vector2d(2.5, 0.0));
+  EXPECT_FALSE(jams.stalled(5, Eigen::Vector2d(2.51, 0.0))) << "it did not move in this push";
+  EXPECT_TRUE(jams.wedged(5, up)) << "it moved before: light enough, something holds it";
+  ASSERT_EQ(jams.jammed(5).size(), 1u);
+  EXPECT_NEAR(jams.jammed(5)[0].y(), 1.0, 1e-12);
+  EXPECT_TRUE(jams.wedged(5, Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_TRUE(jams.wedged(5, Eigen::Vector2d(0.0, -1.0)));
+  EXPECT_FALSE(jams.wedged(5, Eigen::Vector2d(-1.0, 0.0))) << "max_jams_moved (3) used up: too heavy after all";
+  JamMemory same(0.2, 1);
+  same.pushing(5, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_TRUE(same.stalled(5, Eigen::Vector2d(2.5, 0.0)));
+  EXPECT_FALSE(same.wedged(5, up)) << "max_jams_moved defaults to max_jams";
+}
