@@ -82,6 +82,8 @@ current_ratio: 0.9              # stall: filtered max(left, right) current > cur
 current_hold_time: 0.5          # s ... for longer than this
 current_filter_tau: 0.1         # s, first-order low-pass time constant of the current
 default_current_limit: 8.0      # A, used when /wheel_currents reports no positive limit
+contact_current_ratio: 0.5      # a push that stalls for lack of progress (not current) with the filtered current never
+                                #   above this * limit in the push pressed nothing: a jam, not too heavy (push_max_jams)
 progress_timeout: 4.0           # s: pushing without moving progress_distance in this time is a stall too
 progress_distance: 0.05         # m
 stuck_timeout: 8.0              # s: following, approaching or pushing without moving progress_distance in this long,

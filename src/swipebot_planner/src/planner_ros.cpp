@@ -45,8 +45,8 @@ std::string NodeParams::validate() const
     return "push_run_up, push_snap_angle, push_sweep_distance and push_wall_clearance must be >= 0, "
            "push_lateral_tolerance > 0";
   }
-  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || push_max_jams_moved < 0 ||
-      !(push_redirect_distance >= 0.0) || !(push_block_distance >= 0.0))
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || push_max_jams_moved < 0 || !(push_redirect_distance >= 0.0) ||
+      !(push_block_distance >= 0.0))
   {
     return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_redirect_distance and "
            "push_block_distance >= 0";
@@ -127,6 +127,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   SupervisorParams& s = c.supervisor;
   get("push_start_distance", s.push_start_distance);
   get("current_ratio", s.current_ratio);
+  get("contact_current_ratio", s.contact_current_ratio);
   get("current_hold_time", s.current_hold_time);
   get("current_filter_tau", s.current_filter_tau);
   get("default_current_limit", s.default_current_limit);
@@ -781,6 +782,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   else if (stalled && heldByObstacle(*stalled, heading) && jams_.blocked(stalled->id, heading))
   {
     std::snprintf(jam, sizeof(jam), "object %u blocked by an obstacle right ahead of it", stalled->id);
+  }
+  else if (stalled && !decision_.pressed && jams_.blocked(stalled->id, heading))
+  {
+    std::snprintf(jam, sizeof(jam), "object %u not pressed (the robot was held still before it)", stalled->id);
   }
   else if (stalled && jams_.wedged(stalled->id, heading))
   {

@@ -39,6 +39,10 @@ std::string SupervisorParams::validate() const
   {
     return "current_ratio must be > 0, current_hold_time and current_filter_tau >= 0";
   }
+  if (!(contact_current_ratio >= 0.0))
+  {
+    return "contact_current_ratio must be >= 0";
+  }
   if (!(default_current_limit > 0.0))
   {
     return "default_current_limit must be > 0";
@@ -214,6 +218,7 @@ Decision PushSupervisor::classify(const Observation& obs)
     resetProgress(obs);
     over_since_ = -1.0;
     over_peak_ = 0.0;
+    push_peak_current_ = 0.0;
   }
   pushed_object_ = obs.path_object;
   d.mode = mode_ = Mode::kPushing;
@@ -315,13 +320,24 @@ Decision PushSupervisor::update(const Observation& obs)
     {
       over_since_ = -1.0;
     }
+    push_peak_current_ = std::max(push_peak_current_, filtered_current_);
     const double since = noProgressSince(obs);
     if (since >= 0.0)
     {
       char reason[128];
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while pushing",
                     params_.progress_distance, obs.now - since);
-      return stall(obs, reason);
+      Decision d = stall(obs, reason);
+      if (d.report_too_heavy && obs.currents_valid && push_peak_current_ <= params_.contact_current_ratio * limit)
+      {
+        // Never pressed against anything in this push (the look-ahead check kept stopping the robot, or it turned
+        // in place): the object's weight is unknown. The node takes it as a jam while jams are left.
+        d.pressed = false;
+        char text[64];
+        std::snprintf(text, sizeof(text), ", current at most %.1f A", push_peak_current_);
+        d.reason += text;
+      }
+      return d;
     }
   }
   else if ((mode_ == Mode::kFollowing || mode_ == Mode::kApproaching) && obs.has_path)

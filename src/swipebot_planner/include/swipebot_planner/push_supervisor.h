@@ -45,6 +45,9 @@ struct SupervisorParams
   double contact_distance = 0.2;       // m: a push that stalls with the robot's rim farther than this from the
                                        //   object's footprint is held by something else (a wall it scraped on the
                                        //   way to the object): a back-off as while approaching, nothing reported
+  double contact_current_ratio = 0.5;  // a push that stalls for lack of progress with the filtered current never above
+                                       //   this * limit during the push pressed against nothing (the robot stopped or
+                                       //   turned in place): reported with Decision::pressed false
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -79,6 +82,8 @@ struct Decision
   bool replan_now = false;
   bool report_too_heavy = false;  // this cycle: report heavy_object as too heavy
   uint32_t heavy_object = 0;
+  bool pressed = true;  // with report_too_heavy: the push pressed the object (false: a stall for lack of progress with
+                        //   the current never above contact_current_ratio * limit, its weight unknown)
   bool oscillating = false;  // this cycle: the robot dithered in place approaching pushed_object (0 = none)
   std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
                              // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
@@ -129,6 +134,7 @@ private:
   uint32_t pushed_object_ = 0;
   double over_since_ = -1.0;
   double over_peak_ = 0.0;
+  double push_peak_current_ = 0.0;  // highest filtered current since this push began
   Eigen::Vector2d progress_position_{ 0.0, 0.0 };
   double progress_time_ = 0.0;
   Eigen::Vector2d stuck_position_{ 0.0, 0.0 };

@@ -545,3 +545,32 @@ TEST(JamMemory, AnObjectThatMovedBeforeIsWedgedNotTooHeavyUntilItsJamsRunOut)
   EXPECT_TRUE(same.stalled(5, Eigen::Vector2d(2.5, 0.0)));
   EXPECT_FALSE(same.wedged(5, up)) << "max_jams_moved defaults to max_jams";
 }
+
+TEST(PushSupervisor, AStalledPushThatNeverPressedSaysSo)
+{
+  // Pushing mode, but the robot stands still (stopped for an obstacle ahead, turning in place) at low current for
+  // the stuck timeout: reported as not pressed (the node takes it as a jam). Control: at the limit it pressed.
+  for (const double amps : { 0.4, 2.8 })
+  {
+    SupervisorParams p;
+    p.current_hold_time = 100.0;  // only the progress rules can fire
+    PushSupervisor sup(p);
+    Observation o;
+    o.has_goal = o.has_path = o.currents_valid = true;
+    o.path_object = 4;
+    o.distance_to_object = 0.0;
+    o.current_limit = 3.0;
+    o.current = amps;
+    Decision d;
+    for (int k = 0; k <= 100 && d.mode != Mode::kBackingOff; ++k)
+    {
+      o.now = 0.1 * k;
+      d = sup.update(o);
+    }
+    ASSERT_EQ(d.mode, Mode::kBackingOff) << amps << " A";
+    ASSERT_TRUE(d.report_too_heavy) << d.reason;
+    EXPECT_EQ(d.heavy_object, 4u);
+    EXPECT_EQ(d.pressed, amps > 1.5) << amps << " A: " << d.reason;
+    EXPECT_EQ(d.reason.find("current at most") != std::string::npos, amps < 1.5) << d.reason;
+  }
+}
