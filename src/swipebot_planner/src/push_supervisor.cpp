@@ -406,6 +406,12 @@ void JamMemory::pushing(uint32_t id, const Eigen::Vector2d& centroid)
   }
 }
 
+void JamMemory::endPush(uint32_t id)
+{
+  start_.erase(id);
+  lap_.erase(id);
+}
+
 void JamMemory::notPushing()
 {
   start_.clear();
@@ -425,8 +431,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
   {
     return false;
   }
-  start_.erase(start);
-  lap_.erase(id);
+  endPush(id);
   if (shift.norm() >= jam_distance_)
   {
     moved_.insert(id);
@@ -441,8 +446,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
 
 bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 {
-  start_.erase(id);
-  lap_.erase(id);
+  endPush(id);
   if (!jamsLeft(id))
   {
     return false;
@@ -453,8 +457,7 @@ bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 
 bool JamMemory::wedged(uint32_t id, const Eigen::Vector2d& direction)
 {
-  start_.erase(id);
-  lap_.erase(id);
+  endPush(id);
   if (!movedBefore(id) || !jamsLeft(id))
   {
     return false;

@@ -209,8 +209,10 @@ public:
   const std::vector<Eigen::Vector2d>& jammed(uint32_t id) const;
 
 private:
-  /** Fewer than max_jams jams of id so far. */
+  /** Fewer than max_jams (max_jams_moved once it moved) jams of id so far. */
   bool jamsLeft(uint32_t id) const;
+  /** The push of id ended (a stall was classified): the next one begins afresh. */
+  void endPush(uint32_t id);
 
   double jam_distance_;
   int max_jams_;
