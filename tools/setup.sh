@@ -34,8 +34,19 @@ if [ ! -x "$VENV/bin/python3" ]; then
   /usr/bin/python3 -m venv --system-site-packages "$VENV"
 fi
 if [ "$(cat "$STAMP" 2>/dev/null)" != "$want_hash" ]; then
+  # torch 2.14.1 for x86_64 is a CUDA build: about 5.6 GB in the venv, plus the
+  # wheels pip unpacks on the way. Say so before pip fails half-way with ENOSPC.
+  need_kb=$((7 * 1024 * 1024))
+  free_kb="$(df -Pk "$ROOT" | awk 'NR == 2 {print $4}')"
+  if [ -n "$free_kb" ] && [ "$free_kb" -lt "$need_kb" ]; then
+    echo "setup: only $((free_kb / 1024)) MiB free on the disk of $ROOT;" \
+      "the venv (torch) needs about $((need_kb / 1024)) MiB. Free some space and re-run." >&2
+    exit 1
+  fi
   echo "setup: installing requirements.txt into the venv (torch is large: a few minutes)"
-  "$VENV/bin/python3" -m pip install -q --disable-pip-version-check -r "$ROOT/requirements.txt"
+  # --no-cache-dir: a wheel cache would hold a second copy of the CUDA libraries.
+  "$VENV/bin/python3" -m pip install -q --no-cache-dir --disable-pip-version-check \
+    -r "$ROOT/requirements.txt"
   # numpy must stay Debian's (a numpy 2 wheel breaks cv_bridge and cv2).
   if "$VENV/bin/python3" -m pip show -q numpy 2>/dev/null | grep -q "Location: $VENV"; then
     echo "setup: removing a venv-local numpy; Debian's python3-numpy is used" >&2
