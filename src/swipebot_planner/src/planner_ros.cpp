@@ -51,6 +51,10 @@ std::string NodeParams::validate() const
     return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_redirect_distance and "
            "push_block_distance >= 0";
   }
+  if (push_heavy_retries < 0)
+  {
+    return "push_heavy_retries must be >= 0";
+  }
   return "";
 }
 
@@ -96,6 +100,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_max_jams_moved", n.push_max_jams_moved);
   get("push_redirect_distance", n.push_redirect_distance);
   get("push_block_distance", n.push_block_distance);
+  get("push_heavy_retries", n.push_heavy_retries);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -221,7 +226,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     approach_planner_(config.astar),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
-    jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved)
+    jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
+    heavy_verdicts_(config.node.push_heavy_retries)
 {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
@@ -332,6 +338,7 @@ void PlannerRos::goalCallback()
   latched_since_.clear();
   lined_up_.clear();
   jams_.reset();
+  heavy_verdicts_.reset();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -416,7 +423,9 @@ void PlannerRos::rebuildGrid()
   std::vector<MovableObject> movable, blocked, heavy;
   for (const auto& o : objects_)
   {
-    if (o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0)
+    // A withdrawn verdict makes the object movable again before the costmap has heard of it.
+    const bool retried = o.state == swipebot_msgs::SemanticObject::STATE_TOO_HEAVY && heavy_verdicts_.withdrawn(o.id);
+    if ((o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0) || retried)
     {
       movable.push_back(fromMsg(o));
     }
@@ -666,6 +675,43 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
            n.push_redirect_distance, other.x(), other.y());
 }
 
+bool PlannerRos::retryHeavy(const ros::Time& now)
+{
+  std::vector<Eigen::Vector2d> stalls;
+  const uint32_t id = heavy_verdicts_.retry(&stalls);
+  if (id == 0)
+  {
+    return false;
+  }
+  for (const Eigen::Vector2d& direction : stalls)
+  {
+    jams_.avoid(id, direction);
+  }
+  heavy_.erase(id);
+  publishFeedback(now, id, swipebot_msgs::SemanticObject::STATE_MOVABLE,
+                  "no path with it lethal: pushing it again another way");
+  push_dirs_.erase(id);
+  lined_up_.erase(id);
+  grid_dirty_ = true;
+  force_replan_ = true;
+  planner_.invalidate();
+  last_failure_ = "no path with object " + std::to_string(id) + " too heavy (found " +
+                  std::to_string(heavy_verdicts_.count(id)) + " time(s)): pushing it again another way";
+  ROS_WARN("planner: %s", last_failure_.c_str());
+  return true;
+}
+
+void PlannerRos::publishFeedback(const ros::Time& now, uint32_t id, uint8_t state, const std::string& reason)
+{
+  swipebot_msgs::ObjectFeedback feedback;
+  feedback.header.stamp = now;
+  feedback.header.frame_id = config_.node.global_frame;
+  feedback.object_id = id;
+  feedback.state = state;
+  feedback.reason = reason;
+  feedback_pub_.publish(feedback);
+}
+
 void PlannerRos::controlCallback(const ros::TimerEvent&)
 {
   const ros::Time now = ros::Time::now();
@@ -716,6 +762,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       }
       const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
       plan_failed = immediate || (now - failing_since_).toSec() >= config_.node.failure_patience;
+      if (plan_failed && last_status_ == PlanStatus::kNoPath && retryHeavy(now))
+      {
+        plan_failed = false;
+        failing_since_ = ros::Time();
+      }
       if (plan_failed)
       {
         last_failure_ = toString(last_status_);
@@ -771,6 +822,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   char jam[96] = "";
   uint32_t too_heavy = decision_.report_too_heavy ? decision_.heavy_object : 0;
+  Eigen::Vector2d heavy_direction = heading;  // the way it was found too heavy
   if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
@@ -806,6 +858,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     else if (stalled)
     {
       too_heavy = id;
+      heavy_direction = push_dirs_[id];
     }
   }
   if (jam[0] != '\0')
@@ -821,13 +874,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   else if (too_heavy != 0)
   {
-    swipebot_msgs::ObjectFeedback feedback;
-    feedback.header.stamp = now;
-    feedback.header.frame_id = config_.node.global_frame;
-    feedback.object_id = too_heavy;
-    feedback.state = swipebot_msgs::SemanticObject::STATE_TOO_HEAVY;
-    feedback.reason = decision_.reason;
-    feedback_pub_.publish(feedback);
+    publishFeedback(now, too_heavy, swipebot_msgs::SemanticObject::STATE_TOO_HEAVY, decision_.reason);
+    heavy_verdicts_.found(too_heavy, heavy_direction);
     if (stalled)
     {
       heavy_[stalled->id] = fromMsg(*stalled);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 
 namespace swipebot_planner
 {
@@ -510,6 +511,59 @@ const std::vector<Eigen::Vector2d>& JamMemory::jammed(uint32_t id) const
   static const std::vector<Eigen::Vector2d> kNone;
   const auto it = jams_.find(id);
   return it == jams_.end() ? kNone : it->second;
+}
+
+HeavyVerdicts::HeavyVerdicts(int max_retries)
+{
+  configure(max_retries);
+}
+
+void HeavyVerdicts::configure(int max_retries)
+{
+  max_retries_ = max_retries;
+  reset();
+}
+
+void HeavyVerdicts::reset()
+{
+  lethal_.clear();
+  directions_.clear();
+  withdrawn_.clear();
+}
+
+void HeavyVerdicts::found(uint32_t id, const Eigen::Vector2d& direction)
+{
+  withdrawn_.erase(id);
+  lethal_.erase(std::remove(lethal_.begin(), lethal_.end(), id), lethal_.end());
+  lethal_.push_back(id);
+  directions_[id].push_back(direction);
+}
+
+uint32_t HeavyVerdicts::retry(std::vector<Eigen::Vector2d>* directions)
+{
+  for (auto it = lethal_.rbegin(); it != lethal_.rend(); ++it)
+  {
+    const uint32_t id = *it;
+    if (count(id) <= max_retries_)
+    {
+      lethal_.erase(std::next(it).base());
+      withdrawn_.insert(id);
+      *directions = directions_[id];
+      return id;
+    }
+  }
+  return 0;
+}
+
+bool HeavyVerdicts::withdrawn(uint32_t id) const
+{
+  return withdrawn_.count(id) > 0;
+}
+
+int HeavyVerdicts::count(uint32_t id) const
+{
+  const auto it = directions_.find(id);
+  return it == directions_.end() ? 0 : static_cast<int>(it->second.size());
 }
 
 }  // namespace swipebot_planner

@@ -89,7 +89,7 @@ TEST(StaticLayer, LidarHitsOnARecognisedObjectAreExplained)
   EXPECT_LE(highest, kMaxNonLethal) << "a movable object and its inflation are never 253/254";
 }
 
-TEST(ActionCostLayer, TooHeavyObjectBecomesLethalAndStaysSo)
+TEST(ActionCostLayer, TooHeavyObjectBecomesLethalAndStaysSoUntilWithdrawn)
 {
   test::Stack s;
   synthetic::Scene scene;
@@ -120,6 +120,13 @@ TEST(ActionCostLayer, TooHeavyObjectBecomesLethalAndStaysSo)
   ASSERT_EQ(s.costmap.objects().size(), 1u);
   EXPECT_EQ(s.costmap.objects()[0].id, obj.id);
   EXPECT_EQ(s.cost(1.85, 0.0), kLethalObstacle);
+  // The planner withdraws the verdict (no path is left with it lethal): movable again, its push cost back.
+  ASSERT_TRUE(s.costmap.setObjectState(obj.id, kStateMovable, msg)) << msg;
+  s.costmap.update();
+  EXPECT_EQ(s.costmap.objects()[0].state, kStateMovable);
+  EXPECT_LT(s.cost(1.85, 0.0), kInscribedInflatedObstacle);
+  s.costmap.master().worldToMap(1.85, 0.0, i, j);
+  EXPECT_EQ(s.movable->grid()->objectId(i, j), obj.id);
 }
 
 TEST(UnmovableLayer, FragileObjectGetsItsKeepOutMargin)

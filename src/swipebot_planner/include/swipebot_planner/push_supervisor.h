@@ -224,4 +224,38 @@ private:
   std::set<uint32_t> moved_;                               // objects that moved jam_distance in a push
 };
 
+/**
+ * Too-heavy verdicts of a goal, given another chance when they leave no way to the goal. A stall proves an object
+ * too heavy only the way it was pushed: something unseen (a wall or another object beyond it, a snag) holds a light
+ * object the same way. When no path is left with the objects found too heavy lethal, the one found last with retries
+ * left is pushed again another way (the directions of its stalls are avoided); one found too heavy max_retries + 1
+ * times stays lethal. A heavy object that blocks nothing is never retried: a way round it is planned instead.
+ */
+class HeavyVerdicts
+{
+public:
+  /** max_retries: times a verdict may be withdrawn per object and goal (0 = never). */
+  explicit HeavyVerdicts(int max_retries = 1);
+  void configure(int max_retries);
+  /** Forget everything (new goal). */
+  void reset();
+  /** id was found too heavy by a push along direction (unit): lethal until retry() withdraws the verdict. */
+  void found(uint32_t id, const Eigen::Vector2d& direction);
+  /**
+   * No way is left: withdraw the verdict on the object found last that has retries left and return it, with the
+   * directions (unit) it stalled in so far, to avoid; 0 (and directions untouched) when none has.
+   */
+  uint32_t retry(std::vector<Eigen::Vector2d>* directions);
+  /** id's verdict was withdrawn by retry() and it has not been found too heavy since: treat it as movable. */
+  bool withdrawn(uint32_t id) const;
+  /** Times id was found too heavy this goal. */
+  int count(uint32_t id) const;
+
+private:
+  int max_retries_;
+  std::vector<uint32_t> lethal_;  // verdicts in force, in the order found (latest last)
+  std::map<uint32_t, std::vector<Eigen::Vector2d>> directions_;
+  std::set<uint32_t> withdrawn_;
+};
+
 }  // namespace swipebot_planner

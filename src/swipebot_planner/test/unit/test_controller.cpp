@@ -546,6 +546,39 @@ TEST(JamMemory, AnObjectThatMovedBeforeIsWedgedNotTooHeavyUntilItsJamsRunOut)
   EXPECT_FALSE(same.wedged(5, up)) << "max_jams_moved defaults to max_jams";
 }
 
+TEST(HeavyVerdicts, AVerdictThatLeavesNoPathIsWithdrawnLatestFirstUntilItsRetriesRunOut)
+{
+  HeavyVerdicts verdicts(1);
+  const Eigen::Vector2d east(1.0, 0.0), north(0.0, 1.0);
+  std::vector<Eigen::Vector2d> stalls;
+  EXPECT_EQ(verdicts.retry(&stalls), 0u) << "nothing found too heavy: nothing to withdraw";
+  verdicts.found(3, east);
+  verdicts.found(7, north);
+  EXPECT_FALSE(verdicts.withdrawn(7));
+  // No path: the latest verdict goes first, with the way it stalled (to push it another way).
+  ASSERT_EQ(verdicts.retry(&stalls), 7u);
+  EXPECT_TRUE(verdicts.withdrawn(7));
+  EXPECT_FALSE(verdicts.withdrawn(3));
+  ASSERT_EQ(stalls.size(), 1u);
+  EXPECT_NEAR(stalls[0].y(), 1.0, 1e-12);
+  // Found too heavy again (the other way too): it is lethal for good, the older verdict is withdrawn next.
+  verdicts.found(7, east);
+  EXPECT_FALSE(verdicts.withdrawn(7));
+  EXPECT_EQ(verdicts.count(7), 2);
+  ASSERT_EQ(verdicts.retry(&stalls), 3u);
+  EXPECT_NEAR(stalls[0].x(), 1.0, 1e-12);
+  verdicts.found(3, north);
+  EXPECT_EQ(verdicts.retry(&stalls), 0u) << "every verdict used its retry";
+  EXPECT_FALSE(verdicts.withdrawn(3));
+  EXPECT_FALSE(verdicts.withdrawn(7));
+  // A new goal starts afresh; with no retries a verdict is never withdrawn.
+  verdicts.reset();
+  EXPECT_EQ(verdicts.count(7), 0);
+  HeavyVerdicts never(0);
+  never.found(3, east);
+  EXPECT_EQ(never.retry(&stalls), 0u);
+}
+
 TEST(PushSupervisor, AStalledPushThatNeverPressedSaysSo)
 {
   // Pushing mode, but the robot stands still (stopped for an obstacle ahead, turning in place) at low current for
