@@ -528,6 +528,42 @@ PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Ve
   return line;
 }
 
+PrePush prePushPose(const SearchGrid& grid, const PushLine& line, double radius, double run_up, double wall_clearance)
+{
+  const Eigen::Vector2d& d = line.direction;
+  const Eigen::Vector2d normal(-d.y(), d.x());
+  PrePush pre;
+  pre.line = line;
+  for (const double share : { 1.0, 0.5, 0.25 })
+  {
+    const Eigen::Vector2d behind = line.centroid - d * (line.back + radius + share * run_up);
+    double offset = std::numeric_limits<double>::quiet_NaN();
+    if (wall_clearance > 0.0)
+    {
+      offset =
+          freeLateralOffset(grid, behind, normal, std::min(radius, 0.5 * line.half_width), radius + wall_clearance);
+    }
+    if (std::isnan(offset))
+    {
+      offset = freeLateralOffset(grid, behind, normal, radius);
+    }
+    if (std::isfinite(offset))
+    {
+      pre.free = true;
+      pre.centre = line.centroid + offset * normal;
+      pre.run_up = behind + offset * normal;
+      return pre;
+    }
+    if (!(run_up > 0.0))
+    {
+      break;
+    }
+  }
+  pre.centre = line.centroid;
+  pre.run_up = line.centroid - d * (line.back + radius + run_up);
+  return pre;
+}
+
 double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const Eigen::Vector2d& normal,
                          double max_shift, double keep_off)
 {

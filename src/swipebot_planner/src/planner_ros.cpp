@@ -587,26 +587,38 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     }
     ROS_INFO("planner: lining up behind object %u, push direction (%.2f, %.2f)", id, direction.x(), direction.y());
   }
-  const PushLine line = pushLine(movable.footprint, push_dirs_[id]);
+  const NodeParams& n = config_.node;
+  const auto prePush = [&](const Eigen::Vector2d& direction)
+  { return prePushPose(grid_, pushLine(movable.footprint, direction), radius, n.push_run_up, n.push_wall_clearance); };
+  PrePush pre = prePush(push_dirs_[id]);
+  if (!pre.free && lined_up_.count(id) == 0 && decision_.mode != Mode::kPushing)
+  {
+    // Nowhere to stand behind that face (a wall or another object right behind it): push onto another face whose
+    // pre-push pose is free, if one within 90 degrees of the crossing is left; that way is avoided from now on.
+    std::vector<Eigen::Vector2d> excluded = jams_.jammed(id);
+    excluded.push_back(push_dirs_[id]);
+    Eigen::Vector2d other;
+    if (pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
+                      config_.grid.footprint_margin, excluded) &&
+        other.dot(push_dirs_[id]) <= kCos45)
+    {
+      const PrePush alternative = prePush(other);
+      if (alternative.free)
+      {
+        ROS_INFO("planner: nowhere to stand behind object %u at (%.2f, %.2f), push direction (%.2f, %.2f) instead", id,
+                 pre.run_up.x(), pre.run_up.y(), other.x(), other.y());
+        jams_.avoid(id, push_dirs_[id]);
+        push_dirs_[id] = other;
+        latched_since_[id] = { other, ros::Time::now() };
+        pre = alternative;
+      }
+    }
+  }
+  const PushLine& line = pre.line;
   const Eigen::Vector2d& d = line.direction;
   const Eigen::Vector2d normal(-d.y(), d.x());
-  // The pre-push pose, slid sideways off blocked cells (the perceived footprint of a box along a wall takes
-  // in wall points, which pulls its centroid into the wall's inscribed band), and where it can, push_wall_clearance
-  // off the wall beside the object (turning in behind a box that stands against the wall, the robot scraped it).
-  // The clearance shift stays within a quarter of the object's width, so that the push stays on its face.
-  const Eigen::Vector2d behind = line.centroid - d * (line.back + radius + config_.node.push_run_up);
-  double offset = std::numeric_limits<double>::quiet_NaN();
-  if (config_.node.push_wall_clearance > 0.0)
-  {
-    offset = freeLateralOffset(grid_, behind, normal, std::min(radius, 0.5 * line.half_width),
-                               radius + config_.node.push_wall_clearance);
-  }
-  if (std::isnan(offset))
-  {
-    offset = freeLateralOffset(grid_, behind, normal, radius);
-  }
-  const Eigen::Vector2d centre = line.centroid + (std::isfinite(offset) ? offset : 0.0) * normal;
-  const Eigen::Vector2d run_up = behind + (centre - line.centroid);
+  const Eigen::Vector2d& centre = pre.centre;
+  const Eigen::Vector2d& run_up = pre.run_up;
   const Eigen::Vector2d through = centre + d * (line.front + radius);  // robot centre past the rear face
   Path rest(path_.begin() + static_cast<std::ptrdiff_t>(std::min(zoneExitIndex(grid_, path_, id), path_.size() - 1)),
             path_.end());
@@ -624,7 +636,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   {
     lined_up_.erase(id);
     const PlanStatus status =
-        std::isfinite(offset) ? planPath(&approach_planner_, robot, run_up, &aligned) : PlanStatus::kGoalOccupied;
+        pre.free ? planPath(&approach_planner_, robot, run_up, &aligned) : PlanStatus::kGoalOccupied;
     if (status != PlanStatus::kSuccess || (aligned.back() - run_up).norm() > 1e-6)
     {
       ROS_WARN_THROTTLE(2.0, "planner: cannot line up behind object %u at (%.2f, %.2f) (%s), pushing along the plan",

@@ -123,6 +123,25 @@ Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vec
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);
 
+/** Where the robot stands to push along a PushLine. */
+struct PrePush
+{
+  PushLine line;
+  Eigen::Vector2d run_up{ 0.0, 0.0 };  // m, map frame: robot centre at the start of the straight run-up
+  Eigen::Vector2d centre{ 0.0, 0.0 };  // m: the push line's point level with the centroid, after the sideways slide
+  bool free = false;                   // false: nowhere free (run_up is then the full run-up's, centre the centroid)
+};
+
+/**
+ * The pre-push pose of line for a robot of radius (m): run_up (m) behind the rear face, slid sideways off blocked
+ * cells and zones (freeLateralOffset: the perceived footprint of a box along a wall takes in wall points, which pulls
+ * its centroid into the wall's inscribed band) and, where it can within a quarter of the object's width so that the
+ * push stays on its face, wall_clearance (m) off lethal cells (turning in behind a box that stands against a wall, the
+ * robot scraped it). Where the full run-up is blocked, half of it, then a quarter, is tried (a neighbour or a wall
+ * right behind the object).
+ */
+PrePush prePushPose(const SearchGrid& grid, const PushLine& line, double radius, double run_up, double wall_clearance);
+
 /**
  * The smallest lateral offset o (|o| <= max_shift, half-cell steps) that puts p + o * normal on a traversable
  * cell outside every zone: slides a pre-push pose off a wall's inscribed band. With keep_off > 0 (m) the point

@@ -572,6 +572,39 @@ TEST(PathTools, APrePushPoseBesideAWallKeepsTheRobotOffIt)
   EXPECT_TRUE(clearOfLethal(no_costs, behind, 0.4)) << "nothing known is lethal";
 }
 
+TEST(PathTools, APrePushPoseShortensItsRunUpWhenANeighbourStandsBehind)
+{
+  // A 0.4 m box pushed +x: the full run-up (0.5 m) puts the robot at x 2.25, inside the zone of a second box right
+  // behind it; half the run-up (x 2.5) is clear of both zones. Control: alone, the full run-up; with no room even
+  // for a quarter of it, nowhere (the pose reported is the full run-up's, on the centroid's line).
+  CostGrid costs = corridor();
+  const MovableObject a = box(5, 3.0, 1.0, 3.4, 1.4, 2.0);
+  const MovableObject behind = box(6, 1.9, 1.0, 2.2, 1.4, 2.0);
+  const Eigen::Vector2d right(1.0, 0.0);
+  const PushLine line = pushLine(a.footprint, right);
+  const SearchGrid alone = buildSearchGrid(costs, { a }, {}, SearchGridParams());
+  const PrePush free = prePushPose(alone, line, 0.25, 0.5, 0.15);
+  ASSERT_TRUE(free.free);
+  EXPECT_NEAR(free.run_up.x(), 2.25, 1e-9);
+  EXPECT_NEAR(free.run_up.y(), 1.2, 1e-9);
+  EXPECT_NEAR(free.centre.y(), 1.2, 1e-9);
+  const SearchGrid pair = buildSearchGrid(costs, { a, behind }, {}, SearchGridParams());
+  Cell c;
+  ASSERT_TRUE(pair.worldToCell(free.run_up, &c));
+  EXPECT_NE(pair.zoneAt(c), 0) << "the full run-up stands in the neighbour's zone";
+  const PrePush shorter = prePushPose(pair, line, 0.25, 0.5, 0.15);
+  ASSERT_TRUE(shorter.free);
+  EXPECT_NEAR(shorter.run_up.x(), 2.5, 1e-9) << "half the run-up";
+  ASSERT_TRUE(pair.worldToCell(shorter.run_up, &c));
+  EXPECT_EQ(pair.zoneAt(c), 0u);
+  const MovableObject close = box(7, 1.9, 1.0, 2.55, 1.4, 2.0);
+  const SearchGrid tight = buildSearchGrid(costs, { a, close }, {}, SearchGridParams());
+  const PrePush none = prePushPose(tight, line, 0.25, 0.5, 0.15);
+  EXPECT_FALSE(none.free);
+  EXPECT_NEAR(none.run_up.x(), 2.25, 1e-9);
+  EXPECT_NEAR(none.centre.y(), line.centroid.y(), 1e-9);
+}
+
 TEST(PathTools, PushRoomStopsAtAMovableNeighbourTheCostmapDoesNotShow)
 {
   // A box in the lower half of the corridor with a second movable box 0.2 m ahead (+x) and a third 0.15 m above
