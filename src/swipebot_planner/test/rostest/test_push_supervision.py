@@ -4,7 +4,12 @@
 The test is the world: a kinematic diff-drive robot integrating /cmd_vel (tf map -> base_link, /odom), a
 6 m x 3 m corridor whose box (object 7, movable, push cost 1 s) leaves only a narrow detour, and motor
 currents that saturate when the robot presses on the box (which does not move: it is too heavy). When the
-planner reports the box too heavy, the test does what the costmap does: the box becomes lethal.
+planner reports the box too heavy, the test does what the costmap does: the box becomes lethal; when it
+withdraws the verdict (STATE_MOVABLE), the box is movable again.
+
+Private parameter ~scenario: "detour" (the box leaves a detour above it: reported once, avoided, goal
+reached) or "wall_to_wall" (no detour: the verdict leaves no path, is withdrawn once and the box pushed
+again, found too heavy again, and the goal aborts "no path" with the robot stopped).
 """
 
 import math
@@ -24,7 +29,8 @@ from swipebot_msgs.msg import NavigationState, ObjectFeedback, SemanticObject, S
 
 RES = 0.05
 W, H = 120, 60  # 6 m x 3 m
-BOX = (2.5, 0.2, 3.0, 1.9)  # x0, y0, x1, y1 (m)
+BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8)}  # x0, y0, x1, y1 (m)
+BOX = BOXES["detour"]
 ROBOT_RADIUS = 0.25
 LIMIT = 8.0
 
@@ -67,7 +73,10 @@ def make_grid(box_lethal):
 class TestPushSupervision(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        global BOX
         rospy.init_node("test_push_supervision")
+        cls.scenario = rospy.get_param("~scenario", "detour")
+        BOX = BOXES[cls.scenario]
         cls.lock = threading.Lock()
         cls.x, cls.y, cls.yaw = 1.0, 1.0, 0.0
         cls.cmd = Twist()
@@ -163,9 +172,9 @@ class TestPushSupervision(unittest.TestCase):
     def on_feedback(cls, msg):
         with cls.lock:
             cls.feedback.append(msg)
-            if msg.object_id == 7 and msg.state == SemanticObject.STATE_TOO_HEAVY:
-                cls.heavy = True  # the costmap's answer: lethal from now on
-                cls.grid = make_grid(True)
+            if msg.object_id == 7 and msg.state in (SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE):
+                cls.heavy = msg.state == SemanticObject.STATE_TOO_HEAVY  # the costmap's answer: lethal, or not
+                cls.grid = make_grid(cls.heavy)
 
     @classmethod
     def on_state(cls, msg):
@@ -173,7 +182,7 @@ class TestPushSupervision(unittest.TestCase):
             if not cls.modes or cls.modes[-1] != msg.mode_name:
                 cls.modes.append(msg.mode_name)
 
-    def test_heavy_box_is_reported_and_avoided(self):
+    def send_goal(self):
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
@@ -186,6 +195,12 @@ class TestPushSupervision(unittest.TestCase):
             feedback, modes, max_y = list(self.feedback), list(self.modes), self.max_y
             where = "robot at (%.2f, %.2f, %.2f), modes %s, feedback %s" % (self.x, self.y, self.yaw, modes, feedback)
         self.assertTrue(finished, "goal did not finish: " + where)
+        return feedback, modes, max_y
+
+    def test_heavy_box_is_reported_and_avoided(self):
+        if self.scenario != "detour":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, max_y = self.send_goal()
         self.assertEqual(
             self.client.get_state(), GoalStatus.SUCCEEDED, "%s / modes %s" % (self.client.get_goal_status_text(), modes)
         )
@@ -204,6 +219,21 @@ class TestPushSupervision(unittest.TestCase):
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the detour above the box")
         with self.lock:
             self.assertLess(math.hypot(self.x - 5.0, self.y - 1.0), 0.25)
+
+    def test_a_verdict_that_leaves_no_path_is_withdrawn_once(self):
+        if self.scenario != "wall_to_wall":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, _ = self.send_goal()
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED, modes)
+        self.assertIn("no path", self.client.get_goal_status_text())
+        states = [(f.object_id, f.state) for f in feedback]
+        heavy, movable = SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE
+        self.assertEqual(states, [(7, heavy), (7, movable), (7, heavy)], feedback)
+        self.assertIn("no path with it lethal", feedback[1].reason)
+        self.assertEqual(modes.count("pushing"), 2, "pushed once, then once more after the withdrawal: %s" % modes)
+        rospy.sleep(0.5)
+        with self.lock:
+            self.assertEqual((self.cmd.linear.x, self.cmd.angular.z), (0.0, 0.0), "the robot is not stopped")
 
 
 if __name__ == "__main__":
