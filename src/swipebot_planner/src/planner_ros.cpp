@@ -564,6 +564,7 @@ const swipebot_msgs::SemanticObject* PlannerRos::findObject(uint32_t id) const
 void PlannerRos::alignPush(const Eigen::Vector2d& robot)
 {
   const double radius = config_.grid.robot_radius;
+  const NodeParams& n = config_.node;
   const uint32_t id = nextPushTarget(grid_, path_, radius).object_id;
   const swipebot_msgs::SemanticObject* object = findObject(id);
   if (!object)
@@ -574,8 +575,8 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   if (push_dirs_.count(id) == 0)
   {
     Eigen::Vector2d direction;
-    if (!pushDirection(grid_, path_, id, movable.footprint, config_.node.push_snap_angle, &direction,
-                       config_.node.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)))
+    if (!pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction, n.push_sweep_distance,
+                       config_.grid.footprint_margin, jams_.jammed(id)))
     {
       return;
     }
@@ -587,7 +588,6 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     }
     ROS_INFO("planner: lining up behind object %u, push direction (%.2f, %.2f)", id, direction.x(), direction.y());
   }
-  const NodeParams& n = config_.node;
   const auto prePush = [&](const Eigen::Vector2d& direction)
   { return prePushPose(grid_, pushLine(movable.footprint, direction), radius, n.push_run_up, n.push_wall_clearance); };
   PrePush pre = prePush(push_dirs_[id]);
@@ -625,7 +625,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   const double along = (robot - centre).dot(d);
   const double lateral = std::abs((robot - centre).dot(normal));
   // Hysteresis: once lined up, centroid noise of up to twice the tolerance does not send the robot back.
-  const double tolerance = config_.node.push_lateral_tolerance * (lined_up_.count(id) ? 2.0 : 1.0);
+  const double tolerance = n.push_lateral_tolerance * (lined_up_.count(id) ? 2.0 : 1.0);
   Path aligned;
   if (lateral <= tolerance && along >= (run_up - centre).dot(d) - 0.05)
   {
