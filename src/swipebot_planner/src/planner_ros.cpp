@@ -424,8 +424,8 @@ void PlannerRos::rebuildGrid()
   for (const auto& o : objects_)
   {
     // A withdrawn verdict makes the object movable again before the costmap has heard of it.
-    const bool retried = o.state == swipebot_msgs::SemanticObject::STATE_TOO_HEAVY && heavy_verdicts_.withdrawn(o.id);
-    if ((o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0) || retried)
+    const bool withdrawn = o.state == swipebot_msgs::SemanticObject::STATE_TOO_HEAVY && heavy_verdicts_.withdrawn(o.id);
+    if ((o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0) || withdrawn)
     {
       movable.push_back(fromMsg(o));
     }

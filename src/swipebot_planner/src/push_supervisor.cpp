@@ -513,15 +513,8 @@ const std::vector<Eigen::Vector2d>& JamMemory::jammed(uint32_t id) const
   return it == jams_.end() ? kNone : it->second;
 }
 
-HeavyVerdicts::HeavyVerdicts(int max_retries)
+HeavyVerdicts::HeavyVerdicts(int max_retries) : max_retries_(max_retries)
 {
-  configure(max_retries);
-}
-
-void HeavyVerdicts::configure(int max_retries)
-{
-  max_retries_ = max_retries;
-  reset();
 }
 
 void HeavyVerdicts::reset()

@@ -236,7 +236,6 @@ class HeavyVerdicts
 public:
   /** max_retries: times a verdict may be withdrawn per object and goal (0 = never). */
   explicit HeavyVerdicts(int max_retries = 1);
-  void configure(int max_retries);
   /** Forget everything (new goal). */
   void reset();
   /** id was found too heavy by a push along direction (unit): lethal until retry() withdraws the verdict. */
