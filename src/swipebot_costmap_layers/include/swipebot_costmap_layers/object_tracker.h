@@ -33,6 +33,15 @@ struct TrackerParams
   void validate() const;
 };
 
+/// An object seen again keeps the `remembered` vertices of its extent that are not proven free (its
+/// far side, parts out of view), but it never grows from memory beyond its class's size: nearest
+/// to the new `view` first, a remembered vertex joins `view` only while it lies within `max_size`
+/// (m, 0 = no limit) of every point already in it. A vertex farther away is stale (where the object
+/// was, left in cells no sensor can prove free: inside a wall, in another object's shadow); kept,
+/// it would stretch the convex hull a little at every update, and a lethal footprint (an object
+/// found too heavy) metres long closes passages the real object leaves open.
+void keepRemembered(std::vector<Point2>& view, std::vector<Point2> remembered, double max_size);
+
 class ObjectTracker
 {
 public:
@@ -77,6 +86,8 @@ private:
   void refresh(TrackedObject& obj) const;  ///< state and push cost from class and feedback
   /// Its class is lidar_transparent (an open frame): LIDAR rays through it prove none of its cells free.
   bool lidarTransparent(const TrackedObject& obj) const;
+  /// Its class's max_size_m (0 = no limit).
+  double maxSize(const TrackedObject& obj) const;
   /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
   /// other's camera hull, become the older one.
   void mergeInterpenetrating(std::vector<TrackedObject>& objects) const;

@@ -70,6 +70,39 @@ bool ObjectTracker::lidarTransparent(const TrackedObject& obj) const
   return cls && cls->lidar_transparent;
 }
 
+double ObjectTracker::maxSize(const TrackedObject& obj) const
+{
+  const swipebot_msgs::SemanticClass* cls = classes_ ? classes_->find(obj.class_id) : nullptr;
+  return cls ? cls->max_size_m : 0.0;
+}
+
+void keepRemembered(std::vector<Point2>& view, std::vector<Point2> remembered, double max_size)
+{
+  if (!(max_size > 0.0) || view.empty())
+  {
+    view.insert(view.end(), remembered.begin(), remembered.end());
+    return;
+  }
+  Point2 mean{ 0.0, 0.0 };
+  for (const Point2& p : view)
+  {
+    mean.x += p.x / static_cast<double>(view.size());
+    mean.y += p.y / static_cast<double>(view.size());
+  }
+  std::sort(remembered.begin(), remembered.end(),
+            [&](const Point2& a, const Point2& b)
+            { return std::hypot(a.x - mean.x, a.y - mean.y) < std::hypot(b.x - mean.x, b.y - mean.y); });
+  for (const Point2& r : remembered)
+  {
+    const bool fits = std::all_of(view.begin(), view.end(),
+                                  [&](const Point2& p) { return std::hypot(r.x - p.x, r.y - p.y) <= max_size; });
+    if (fits)
+    {
+      view.push_back(r);
+    }
+  }
+}
+
 double ObjectTracker::freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const
 {
   // Interior cells only (one cell in from the hull): depth rays and LIDAR rays graze the edges.
@@ -341,6 +374,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     }
     const Point2 inner = polygonCentroid(obj.observed);
     const bool lidar = !lidarTransparent(obj);
+    std::vector<Point2> remembered;
     for (const Point2& v : obj.observed)
     {
       const double dx = inner.x - v.x;
@@ -350,9 +384,10 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
       int i, j;
       if (grid.worldToMap(v.x + step * dx, v.y + step * dy, i, j) && !world.provenFree(grid.index(i, j), lidar))
       {
-        pts.push_back(v);
+        remembered.push_back(v);
       }
     }
+    keepRemembered(pts, std::move(remembered), maxSize(obj));
     obj.observed = convexHull(std::move(pts));
     obj.footprint = obj.observed;
     obj.last_seen_s = stamp_s;

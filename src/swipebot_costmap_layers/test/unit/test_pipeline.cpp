@@ -289,6 +289,26 @@ TEST(Tracker, PartialViewKeepsTheObjectExtent)
   EXPECT_GT(s.costmap.objects()[0].area_m2, 0.8 * area);
 }
 
+TEST(Tracker, RememberedExtentNeverGrowsAnObjectBeyondItsClassSize)
+{
+  // The new view of a box (0.4 m square) and the remembered vertices not proven free: its far side
+  // 0.3 m behind the view (kept) and a stale corner 3 m away, inside a wall (dropped with the
+  // class's max_size_m 1.25; kept without a limit, the control).
+  const std::vector<Point2> view = { { 1.6, -0.2 }, { 2.0, -0.2 }, { 2.0, 0.2 }, { 1.6, 0.2 } };
+  const std::vector<Point2> remembered = { { 4.6, 1.3 }, { 2.3, -0.2 }, { 2.3, 0.2 } };
+  std::vector<Point2> limited = view;
+  keepRemembered(limited, remembered, 1.25);
+  EXPECT_NEAR(maxX(convexHull(limited)), 2.3, 1e-9) << "the far side is kept";
+  EXPECT_LT(maxY(convexHull(limited)), 0.21) << "the stale corner is dropped";
+  std::vector<Point2> unlimited = view;
+  keepRemembered(unlimited, remembered, 0.0);
+  EXPECT_NEAR(maxX(convexHull(unlimited)), 4.6, 1e-9) << "control: no limit keeps every vertex";
+  // Within max_size of every point: (2.6, 0) is kept, (2.9, 0) is 1.32 m from the view's near corners.
+  std::vector<Point2> chain = view;
+  keepRemembered(chain, { { 2.6, 0.0 }, { 2.9, 0.0 } }, 1.25);
+  EXPECT_NEAR(maxX(convexHull(chain)), 2.6, 1e-9);
+}
+
 TEST(CloudPipeline, TallObjectSeenFromTheFrontGetsTheMinimumDepth)
 {
   // 0.45 m tall (the sim's boxes) 2 m ahead: the camera, 0.5 m up and pitched 30 degrees down,

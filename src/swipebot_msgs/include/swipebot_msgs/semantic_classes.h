@@ -42,6 +42,7 @@ struct SemanticClass
   PushCostModel push_cost;
   double keep_out_m{ 0.0 };                          ///< extra lethal margin around objects, metres
   bool lidar_transparent{ false };                   ///< an open frame: LIDAR rays through it prove nothing free
+  double max_size_m{ 0.0 };                          ///< longest extent an object can have, metres (0 = no limit)
   std::array<std::uint8_t, 3> color{ { 0, 0, 0 } };  ///< RGB
 };
 

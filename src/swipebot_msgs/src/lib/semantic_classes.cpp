@@ -13,7 +13,7 @@ namespace swipebot_msgs
 namespace
 {
 const std::set<std::string> kRequired = { "id", "name", "movable", "fragile", "push_cost", "color" };
-const std::set<std::string> kOptional = { "keep_out_m", "lidar_transparent" };
+const std::set<std::string> kOptional = { "keep_out_m", "lidar_transparent", "max_size_m" };
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what)
 {
@@ -91,7 +91,8 @@ SemanticClass parseClass(const std::string& source, std::size_t index, const YAM
     const std::string key = kv.first.as<std::string>();
     if (!kRequired.count(key) && !kOptional.count(key))
       fail(source, prefix + "." + key,
-           "unknown key (allowed: id, name, movable, fragile, push_cost, color, keep_out_m, lidar_transparent)");
+           "unknown key (allowed: id, name, movable, fragile, push_cost, color, keep_out_m, lidar_transparent, "
+           "max_size_m)");
   }
   for (const auto& key : { "id", "name", "movable", "fragile", "push_cost", "color" })
     if (!entry[key])
@@ -133,6 +134,8 @@ SemanticClass parseClass(const std::string& source, std::size_t index, const YAM
     cls.keep_out_m = parseNonNegative(source, prefix + ".keep_out_m", entry["keep_out_m"]);
   if (entry["lidar_transparent"])
     cls.lidar_transparent = parseBool(source, prefix + ".lidar_transparent", entry["lidar_transparent"]);
+  if (entry["max_size_m"])
+    cls.max_size_m = parseNonNegative(source, prefix + ".max_size_m", entry["max_size_m"]);
   cls.color = parseColor(source, prefix + ".color", entry["color"]);
   return cls;
 }

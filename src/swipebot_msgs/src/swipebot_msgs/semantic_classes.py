@@ -22,7 +22,7 @@ IGNORE_LABEL = 255
 _NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 _COLOR_RE = re.compile(r"^#[0-9a-fA-F]{6}$")
 _REQUIRED = ("id", "name", "movable", "fragile", "push_cost", "color")
-_OPTIONAL = ("keep_out_m", "lidar_transparent")
+_OPTIONAL = ("keep_out_m", "lidar_transparent", "max_size_m")
 _PUSH_COST_KEYS = ("base_s", "per_m2_s")
 
 
@@ -51,6 +51,7 @@ class SemanticClass:
     color: tuple[int, int, int]
     keep_out_m: float = 0.0
     lidar_transparent: bool = False  # an open frame: LIDAR rays through it prove none of its cells free
+    max_size_m: float = 0.0  # the longest extent an object of the class can have (0 = no limit)
 
     @property
     def color_hex(self) -> str:
@@ -124,6 +125,13 @@ def _expect(source: str, key: str, value: Any, types: tuple, what: str) -> Any:
     return value
 
 
+def _non_negative(source: str, key: str, value: Any) -> float:
+    _expect(source, key, value, (int, float), "a number >= 0")
+    if not value >= 0:  # also rejects NaN
+        raise _fail(source, key, "expected a number >= 0, got %r" % value)
+    return float(value)
+
+
 def _parse_color(source: str, key: str, value: Any) -> tuple[int, int, int]:
     if not isinstance(value, str) or not _COLOR_RE.match(value):
         raise _fail(source, key, 'expected "#rrggbb", got %r' % (value,))
@@ -161,19 +169,16 @@ def _parse_class(source: str, index: int, entry: Any) -> SemanticClass:
         full = "%s.push_cost.%s" % (prefix, key)
         if key not in pc:
             raise _fail(source, full, "missing required key")
-        v = _expect(source, full, pc[key], (int, float), "a number >= 0")
-        if not v >= 0:  # also rejects NaN
-            raise _fail(source, full, "expected a number >= 0, got %r" % v)
-        values[key] = float(v)
-    keep_out = entry.get("keep_out_m", 0.0)
-    _expect(source, prefix + ".keep_out_m", keep_out, (int, float), "a number >= 0")
-    if not keep_out >= 0:
-        raise _fail(source, prefix + ".keep_out_m", "expected a number >= 0, got %r" % keep_out)
+        values[key] = _non_negative(source, full, pc[key])
+    keep_out = _non_negative(source, prefix + ".keep_out_m", entry.get("keep_out_m", 0.0))
     transparent = _expect(
         source, prefix + ".lidar_transparent", entry.get("lidar_transparent", False), (bool,), "true or false"
     )
+    max_size = _non_negative(source, prefix + ".max_size_m", entry.get("max_size_m", 0.0))
     color = _parse_color(source, prefix + ".color", entry["color"])
-    return SemanticClass(class_id, name, movable, fragile, PushCostModel(**values), color, float(keep_out), transparent)
+    return SemanticClass(
+        class_id, name, movable, fragile, PushCostModel(**values), color, keep_out, transparent, max_size
+    )
 
 
 def parse_semantic_classes(data: Any, source: str = "<memory>") -> SemanticClasses:

@@ -57,6 +57,9 @@ TEST(SemanticClasses, ShippedFileLoads)
   EXPECT_FALSE(vase->lidar_transparent);
   ASSERT_NE(classes.findByName("food_trolley"), nullptr);
   EXPECT_TRUE(classes.findByName("food_trolley")->lidar_transparent);
+  EXPECT_GT(vase->max_size_m, 0.0);
+  EXPECT_LT(vase->max_size_m, classes.findByName("food_trolley")->max_size_m);
+  EXPECT_EQ(classes.findByName("background")->max_size_m, 0.0);
   EXPECT_EQ(classes.find(vase->id), vase);
   EXPECT_EQ(classes.find(200), nullptr);
   for (const char* name : { "background", "box", "trash_can", "food_trolley", "glass_vase" })
@@ -153,6 +156,8 @@ TEST(SemanticClasses, BadTypesAndValues)
               "classes[1].push_cost.base_s: expected a number >= 0");
   expectError(withSecond(head + "    movable: true\n    push_cost: {base_s: 1, per_m2_s: 1}\n    colour: x\n"),
               "classes[1].colour: unknown key");
+  expectError(withSecond(head + "    movable: true\n    push_cost: {base_s: 1, per_m2_s: 1}\n    max_size_m: -0.5\n"),
+              "classes[1].max_size_m: expected a number >= 0");
   expectError(withSecond("\n  - id: 255\n    name: box\n    movable: true\n    fragile: false\n"
                          "    push_cost: {base_s: 1, per_m2_s: 1}\n    color: \"#ffffff\"\n"),
               "classes[1].id: expected an integer 0..254");

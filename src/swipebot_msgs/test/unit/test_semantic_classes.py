@@ -48,6 +48,8 @@ def test_shipped_file_loads():
     vase = classes.by_name("glass_vase")
     assert vase.fragile and not vase.movable and vase.keep_out_m > 0
     assert classes.by_name("food_trolley").lidar_transparent and not vase.lidar_transparent
+    assert 0 < vase.max_size_m < classes.by_name("food_trolley").max_size_m
+    assert classes.by_name("background").max_size_m == 0  # no limit
     assert classes.num_classes == 5
     assert classes.by_id(vase.id) is vase
 
@@ -87,6 +89,8 @@ def test_push_cost_and_colour():
         (box(fragile=True), "classes[1].fragile: a fragile class cannot be movable"),
         (box(keep_out_m=-0.1), "classes[1].keep_out_m: expected a number >= 0"),
         (box(lidar_transparent=1), "classes[1].lidar_transparent: expected true or false"),
+        (box(max_size_m=-1), "classes[1].max_size_m: expected a number >= 0"),
+        (box(max_size_m="1 m"), "classes[1].max_size_m: expected a number >= 0"),
     ],
 )
 def test_errors_name_the_key(entry, message):
