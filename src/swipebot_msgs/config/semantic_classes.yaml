@@ -18,8 +18,11 @@
 #               sees through (a trolley's thin legs below its trays): rays that
 #               cross an object of the class prove none of its cells free
 #   max_size_m  optional float >= 0 (default 0: no limit): the longest extent
-#               (the diagonal) an object of the class can have; the costmap's
-#               tracker never lets an object's remembered extent grow beyond it
+#               an object of the class can show, perception's blur included
+#               (voxels, the footprint's minimum depth: a hull is seen up to a
+#               quarter larger than the object; the sim's largest box is 1.13 m
+#               across, trash can 0.5, food trolley 1.05, glass vase 0.25); the
+#               costmap's tracker never grows an object from memory beyond it
 #   color       "#rrggbb", rviz / overlay colour
 classes:
   - id: 0
@@ -33,14 +36,14 @@ classes:
     movable: true
     fragile: false
     push_cost: {base_s: 2.0, per_m2_s: 12.0}
-    max_size_m: 1.25
+    max_size_m: 1.5
     color: "#d2a05a"
   - id: 2
     name: trash_can
     movable: true
     fragile: false
     push_cost: {base_s: 4.0, per_m2_s: 20.0}
-    max_size_m: 0.65
+    max_size_m: 0.8
     color: "#3c9c3c"
   - id: 3
     name: food_trolley
@@ -48,7 +51,7 @@ classes:
     fragile: false
     push_cost: {base_s: 6.0, per_m2_s: 10.0}
     lidar_transparent: true
-    max_size_m: 1.15
+    max_size_m: 1.4
     color: "#4682dc"
   - id: 4
     name: glass_vase
@@ -56,5 +59,5 @@ classes:
     fragile: true
     push_cost: {base_s: 0.0, per_m2_s: 0.0}
     keep_out_m: 0.3
-    max_size_m: 0.4
+    max_size_m: 0.45
     color: "#dc3cdc"

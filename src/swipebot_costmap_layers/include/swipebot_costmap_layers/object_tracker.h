@@ -89,8 +89,13 @@ private:
   /// Its class's max_size_m (0 = no limit).
   double maxSize(const TrackedObject& obj) const;
   /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
-  /// other's camera hull, become the older one.
+  /// other's camera hull, or one a piece of the other (isPieceOf), become the older one.
   void mergeInterpenetrating(std::vector<TrackedObject>& objects) const;
+  /// Objects of one class, the smaller with less than part_ratio of the larger's camera-hull area,
+  /// within part_gap of it, the two within the class's max_size_m (> 0) of each other: one object
+  /// seen in pieces (an open-frame trolley's tray or end seen apart from the rest of it). Two
+  /// objects of similar size, or two that do not fit one object's size, stay two.
+  bool isPieceOf(const TrackedObject& a, const TrackedObject& b) const;
   double freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
 
   TrackerParams params_;

@@ -452,11 +452,34 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   }
 }
 
+bool ObjectTracker::isPieceOf(const TrackedObject& a, const TrackedObject& b) const
+{
+  const double max_size = maxSize(a);
+  const double area_a = polygonArea(a.observed), area_b = polygonArea(b.observed);
+  if (!(max_size > 0.0) || !(std::min(area_a, area_b) < params_.part_ratio * std::max(area_a, area_b)) ||
+      hullGap(a.observed, b.observed) > params_.part_gap)
+  {
+    return false;
+  }
+  for (const Point2& p : a.observed)
+  {
+    for (const Point2& q : b.observed)
+    {
+      if (std::hypot(p.x - q.x, p.y - q.y) > max_size)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 void ObjectTracker::mergeInterpenetrating(std::vector<TrackedObject>& objects) const
 {
   // Two objects of one class, the camera-hull centroid of one inside the other's camera hull, are
   // one object seen in pieces (a track born from a partial view): the older id (lower) takes in the
-  // younger's extent, and its too-heavy feedback when the younger had it.
+  // younger's extent, and its too-heavy feedback when the younger had it. So is a small piece
+  // touching a larger object of its class when together they fit the class's size (isPieceOf).
   std::sort(objects.begin(), objects.end(), [](const TrackedObject& a, const TrackedObject& b) { return a.id < b.id; });
   std::vector<bool> gone(objects.size(), false);
   for (std::size_t a = 0; a < objects.size(); ++a)
@@ -470,7 +493,8 @@ void ObjectTracker::mergeInterpenetrating(std::vector<TrackedObject>& objects) c
         continue;
       }
       const Point2 co = polygonCentroid(older.observed), cy = polygonCentroid(younger.observed);
-      if (!pointInPolygon(older.observed, cy.x, cy.y) && !pointInPolygon(younger.observed, co.x, co.y))
+      if (!pointInPolygon(older.observed, cy.x, cy.y) && !pointInPolygon(younger.observed, co.x, co.y) &&
+          !isPieceOf(older, younger))
       {
         continue;
       }

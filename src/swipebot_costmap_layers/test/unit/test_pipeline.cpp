@@ -477,14 +477,36 @@ TEST(Tracker, AMislabelledPatchInsideATrackedBoxSeenCloseUpIsPartOfTheBox)
   EXPECT_EQ(beside.objects().size(), 2u);
 }
 
+TEST(Tracker, ASmallPieceTouchingAnObjectOfItsClassIsPartOfIt)
+{
+  // An open-frame food trolley (class 3, max_size_m 1.4) seen in pieces: its frame and, 5 cm
+  // beyond it, a tray end: one trolley. The planner would otherwise line up behind the piece.
+  const std::uint8_t trolley = 3;
+  TrackerOnly t;
+  t.update({ rectCluster(2.0, -0.25, 2.6, 0.25, trolley), rectCluster(2.65, -0.1, 2.85, 0.1, trolley) });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_NEAR(maxX(t.objects()[0].observed), 2.85, 1e-6);
+  // Controls: two boxes of one size side by side; the piece 15 cm off; a piece that would make the
+  // trolley longer than its class's size (1.5 m together).
+  TrackerOnly pair;
+  pair.update({ rectCluster(2.0, -0.25, 2.4, 0.25), rectCluster(2.45, -0.25, 2.85, 0.25) });
+  EXPECT_EQ(pair.objects().size(), 2u);
+  TrackerOnly apart;
+  apart.update({ rectCluster(2.0, -0.25, 2.6, 0.25, trolley), rectCluster(2.75, -0.1, 2.95, 0.1, trolley) });
+  EXPECT_EQ(apart.objects().size(), 2u);
+  TrackerOnly beyond;
+  beyond.update({ rectCluster(2.0, -0.25, 3.1, 0.25, trolley), rectCluster(3.15, -0.1, 3.45, 0.1, trolley) });
+  EXPECT_EQ(beyond.objects().size(), 2u);
+}
+
 TEST(Tracker, TwoTracksOfOneObjectMerge)
 {
   // A track born from a partial view (its centroid inside another same-class object's hull) joins
   // the older track; too-heavy feedback on either survives the merge.
   TrackerOnly t;
-  t.update({ rectCluster(2.45, -0.65, 2.75, -0.42) });
-  t.update({ rectCluster(2.45, -0.65, 2.75, -0.42), rectCluster(2.2, -1.2, 2.8, -0.7) });
-  ASSERT_EQ(t.objects().size(), 2u) << "apart so far: neither centroid inside the other";
+  t.update({ rectCluster(2.45, -0.6, 2.75, -0.42) });
+  t.update({ rectCluster(2.45, -0.6, 2.75, -0.42), rectCluster(2.2, -1.2, 2.8, -0.7) });
+  ASSERT_EQ(t.objects().size(), 2u) << "apart so far: neither centroid inside the other, 0.1 m between them";
   const std::uint32_t older = t.objects()[0].id;
   std::string message;
   ASSERT_TRUE(t.tracker.setState(t.lc.world(), t.objects()[1].id, kStateTooHeavy, message)) << message;
