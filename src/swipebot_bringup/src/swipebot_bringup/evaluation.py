@@ -22,6 +22,7 @@ import numpy as np
 
 PUSH_THRESHOLD_M = 0.05
 FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
+MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
 """An object whose centroid moved further than this counts as pushed."""
 
 
@@ -66,6 +67,7 @@ class RunRecord:
     feedback: list[str] = dataclasses.field(default_factory=list)  # "object 3 too_heavy: <reason>" reports
     motion_after_end_m: float | None = None  # motion in [1 s, 2 s] (sim) after the verdict
     solvable: bool | None = None  # a way exists pushing only objects the drive can move (ground truth)
+    clearance_m: float | None = None  # that way's clearance beyond the robot radius (0.05 m steps), None: no way
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -220,6 +222,7 @@ class RunMetrics:
     path_efficiency: float
     effort_efficiency: float
     fragile_moved: int = 0
+    clearance_m: float | None = None
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -248,6 +251,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         path_efficiency=round(path_eff, 4),
         effort_efficiency=round(effort_eff, 4),
         fragile_moved=fragile_moved(record.objects_start, record.objects_end),
+        clearance_m=record.clearance_m,
     )
 
 
@@ -260,6 +264,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
     out = []
     for (scenario, perception, baseline), items in sorted(groups.items()):
         ok = [r for r in items if r.success]
+        roomy = [r for r in items if r.solvable and r.clearance_m is not None and r.clearance_m >= MIN_CLEARANCE_M]
         times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
         out.append(
             {
@@ -274,6 +279,8 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                     if any(r.solvable for r in items)
                     else None
                 ),
+                "roomy_runs": len(roomy),
+                "success_rate_roomy": sum(1 for r in roomy if r.success) / len(roomy) if roomy else None,
                 "mean_time_to_goal_s": float(np.mean(times)) if times else None,
                 "mean_path_length_m": float(np.mean([r.path_length_m for r in ok])) if ok else None,
                 "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
@@ -287,17 +294,18 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
-        "| scenario | perception | planner | runs | success | success (solvable) | mean time to goal (s)"
-        " | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS |"
+        "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
+        " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS |"
+        % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 12]
+    lines = [head, "|" + "---|" * 13]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %.2f | %d | %d | %.3f |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -307,6 +315,9 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 "—"
                 if s["success_rate_solvable"] is None
                 else "%.0f %% of %d" % (100 * s["success_rate_solvable"], s["solvable_runs"]),
+                "—"
+                if s.get("success_rate_roomy") is None
+                else "%.0f %% of %d" % (100 * s["success_rate_roomy"], s["roomy_runs"]),
                 fmt(s["mean_time_to_goal_s"]),
                 fmt(s["mean_path_length_m"], "%.2f"),
                 s["mean_objects_pushed"],

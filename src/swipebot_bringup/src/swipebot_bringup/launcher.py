@@ -207,6 +207,25 @@ class Recorder:
         return out
 
 
+def solvable_clearance(
+    scenario, classes, robot_radius: float = 0.25, step: float = 0.05, most: float = 0.2
+) -> float | None:
+    """The widest clearance (m, a multiple of ``step`` up to ``most``) the way pushing only what the
+    drive can move leaves the robot beyond its radius (fragile objects with their keep-out), or None
+    when there is no such way. 0 means solvable only with less than ``step`` to spare on some side:
+    a way a real controller passes only by luck."""
+    clearance = None
+    for k in range(int(round(most / step)) + 1):
+        radius = robot_radius + k * step
+        if (
+            shortest_path(scenario, classes, robot_radius=radius, max_push_force=ROBOT_PUSH_FORCE_N, keep_out=True)
+            is None
+        ):
+            break
+        clearance = round(k * step, 3)
+    return clearance
+
+
 def shortest_path(
     scenario,
     classes,
@@ -499,12 +518,11 @@ class Bringup:
         return record
 
     def _reference_paths(self, classes) -> tuple:
-        """(L* in metres or None, solvable by pushing): ground-truth geometry, computed once per run."""
+        """(L* in metres or None, solvable by pushing, the clearance of that way in metres or None):
+        ground-truth geometry, computed once per run."""
         if self._reference is None:
-            self._reference = (
-                shortest_path(self.scenario, classes),
-                shortest_path(self.scenario, classes, max_push_force=ROBOT_PUSH_FORCE_N, keep_out=True) is not None,
-            )
+            clearance = solvable_clearance(self.scenario, classes)
+            self._reference = (shortest_path(self.scenario, classes), clearance is not None, clearance)
         return self._reference
 
     def _record(self, recorder, success, reason, time_to_goal, wall_start, classes) -> ev.RunRecord:
@@ -525,6 +543,7 @@ class Bringup:
                 contacts=list(recorder.contacts),
                 shortest_path_m=self._reference_paths(classes)[0],
                 solvable=self._reference_paths(classes)[1],
+                clearance_m=self._reference_paths(classes)[2],
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
             )

@@ -2,7 +2,7 @@
 
 import pytest
 
-from swipebot_bringup.launcher import Bringup, costmap_geometry, node_overrides, shortest_path
+from swipebot_bringup.launcher import Bringup, costmap_geometry, node_overrides, shortest_path, solvable_clearance
 from swipebot_bringup.options import BringupOptions, parse
 
 
@@ -84,6 +84,24 @@ def test_solvability_keeps_the_fragile_keep_out():
     assert classes.by_name("glass_vase").keep_out_m == pytest.approx(0.3)
     assert shortest_path(sc, classes, max_push_force=70.0) is not None
     assert shortest_path(sc, classes, max_push_force=70.0, keep_out=True) is None
+
+
+def test_the_clearance_of_the_way_is_what_it_leaves_beyond_the_robot():
+    # The vase (0.1 m radius + 0.3 m keep-out) in the middle of the corridor: a 2.2 m corridor leaves
+    # 0.7 m each side, 0.2 m beyond the robot's 0.5 m (less a cell or two of the grid); 1.6 m leaves no
+    # way; 4 m leaves more than the most that is measured (0.2 m).
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import Corridor, ObjectSpec, Pose2D, Scenario
+
+    classes = load_semantic_classes()
+    vase = ObjectSpec("vase", "glass_vase", (0.2, 0.2, 0.4), 3.0, Pose2D(2.0, 0.0, 0.0))
+
+    def corridor(width):
+        return Scenario("vase", Pose2D(0.0, 0.0, 0.0), Pose2D(4.0, 0.0, 0.0), (vase,), Corridor(6.0, width))
+
+    assert 0.05 <= solvable_clearance(corridor(2.2), classes) <= 0.15
+    assert solvable_clearance(corridor(1.6), classes) is None
+    assert solvable_clearance(corridor(4.0), classes) == pytest.approx(0.2)
 
 
 def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, monkeypatch):

@@ -98,6 +98,14 @@ def test_summary_and_table():
     assert "| paper_1 | oracle | SwipeBot | 2 | 50 % | — |" in table
     solvable = [ev.metrics(record(solvable=True)), ev.metrics(record(seed=1, success=False, solvable=True))]
     assert ev.summarize(solvable)[0]["success_rate_solvable"] == 0.5
+    # A solvable corridor whose way leaves under 5 cm to spare counts in "solvable" but not "to spare".
+    tight = [
+        ev.metrics(record(solvable=True, clearance_m=0.1)),
+        ev.metrics(record(seed=1, success=False, solvable=True, clearance_m=0.0)),
+    ]
+    s = ev.summarize(tight)[0]
+    assert (s["success_rate_solvable"], s["roomy_runs"], s["success_rate_roomy"]) == (0.5, 1, 1.0)
+    assert "| 50 % of 2 | 100 % of 1 |" in ev.markdown_table([s])
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
