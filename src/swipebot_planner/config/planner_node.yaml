@@ -44,8 +44,9 @@ push_block_distance: 0.15       # m: a push that stalls before the object moved 
                                 #   is a jam too: the obstacle held it, its weight is unknown (0 = off; counts towards
                                 #   push_max_jams, after which a stall is too heavy)
 push_heavy_retries: 1           # a stall proves an object too heavy only the way it was pushed: when the goal has no
-                                #   path left with it lethal, the verdict is withdrawn (the costmap hears STATE_MOVABLE)
-                                #   and it is pushed again another way, this many times per object and goal (0 = never)
+                                #   path left with it lethal (or lies in an obstacle: its lethal zone beside the goal),
+                                #   the verdict is withdrawn (the costmap hears STATE_MOVABLE) and it is pushed again
+                                #   another way, this many times per object and goal (0 = never)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

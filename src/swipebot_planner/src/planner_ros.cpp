@@ -687,7 +687,7 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
            n.push_redirect_distance, other.x(), other.y());
 }
 
-bool PlannerRos::retryHeavy(const ros::Time& now)
+bool PlannerRos::retryHeavy(const ros::Time& now, PlanStatus status)
 {
   std::vector<Eigen::Vector2d> stalls;
   const uint32_t id = heavy_verdicts_.retry(&stalls);
@@ -701,13 +701,13 @@ bool PlannerRos::retryHeavy(const ros::Time& now)
   }
   heavy_.erase(id);
   publishFeedback(now, id, swipebot_msgs::SemanticObject::STATE_MOVABLE,
-                  "no path with it lethal: pushing it again another way");
+                  std::string(toString(status)) + " with it lethal: pushing it again another way");
   push_dirs_.erase(id);
   lined_up_.erase(id);
   grid_dirty_ = true;
   force_replan_ = true;
   planner_.invalidate();
-  last_failure_ = "no path with object " + std::to_string(id) + " too heavy (found " +
+  last_failure_ = std::string(toString(status)) + " with object " + std::to_string(id) + " too heavy (found " +
                   std::to_string(heavy_verdicts_.count(id)) + " time(s)): pushing it again another way";
   ROS_WARN("planner: %s", last_failure_.c_str());
   return true;
@@ -774,7 +774,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       }
       const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
       plan_failed = immediate || (now - failing_since_).toSec() >= config_.node.failure_patience;
-      if (plan_failed && last_status_ == PlanStatus::kNoPath && retryHeavy(now))
+      if (plan_failed && (last_status_ == PlanStatus::kNoPath || last_status_ == PlanStatus::kGoalOccupied) &&
+          retryHeavy(now, last_status_))
       {
         plan_failed = false;
         failing_since_ = ros::Time();

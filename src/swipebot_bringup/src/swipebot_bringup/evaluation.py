@@ -21,9 +21,9 @@ from collections.abc import Sequence
 import numpy as np
 
 PUSH_THRESHOLD_M = 0.05
+"""An object whose centroid moved further than this counts as pushed."""
 FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
 MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
-"""An object whose centroid moved further than this counts as pushed."""
 
 
 @dataclasses.dataclass

@@ -58,7 +58,7 @@ struct NodeParams
   int push_max_jams_moved = 4;            // the same for an object that moved push_jam_distance in a push
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
-  int push_heavy_retries = 1;             // times per object a too-heavy verdict that leaves no path is withdrawn
+  int push_heavy_retries = 1;  // times per object a verdict that leaves no path (or the goal in it) is withdrawn
   std::string validate() const;
 };
 
@@ -123,9 +123,11 @@ private:
   /** The pushed object moved push_redirect_distance along ahead with the plan still through it: push it
    *  another way when another face pushes clear (JamMemory::addJam), else carry on. */
   void redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead);
-  /** No path is left: withdraw the latest too-heavy verdict with retries left (HeavyVerdicts::retry), tell the
-   *  costmap the object is movable again and push it another way next. False when no verdict can be withdrawn. */
-  bool retryHeavy(const ros::Time& now);
+  /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
+   *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
+   *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
+   *  when no verdict can be withdrawn. */
+  bool retryHeavy(const ros::Time& now, PlanStatus status);
   void publishFeedback(const ros::Time& now, uint32_t id, uint8_t state, const std::string& reason);
   void finish(bool success, const std::string& text);
   void stopRobot();

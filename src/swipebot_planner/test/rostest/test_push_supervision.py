@@ -29,8 +29,10 @@ from swipebot_msgs.msg import NavigationState, ObjectFeedback, SemanticObject, S
 
 RES = 0.05
 W, H = 120, 60  # 6 m x 3 m
-BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8)}  # x0, y0, x1, y1 (m)
-BOX = BOXES["detour"]
+BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8), "goal_behind": (2.5, 0.2, 3.0, 2.8)}
+BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
+GOALS = {"goal_behind": (2.9, 1.0)}  # where the box stands: lethal once it is found too heavy (a push moves it away)
+GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
 LIMIT = 8.0
 
@@ -73,10 +75,11 @@ def make_grid(box_lethal):
 class TestPushSupervision(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        global BOX
+        global BOX, GOAL
         rospy.init_node("test_push_supervision")
         cls.scenario = rospy.get_param("~scenario", "detour")
         BOX = BOXES[cls.scenario]
+        GOAL = GOALS.get(cls.scenario, GOAL)
         cls.lock = threading.Lock()
         cls.x, cls.y, cls.yaw = 1.0, 1.0, 0.0
         cls.cmd = Twist()
@@ -186,8 +189,7 @@ class TestPushSupervision(unittest.TestCase):
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
-        goal.target_pose.pose.position.x = 5.0
-        goal.target_pose.pose.position.y = 1.0
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = GOAL
         goal.target_pose.pose.orientation.w = 1.0
         self.client.send_goal(goal)
         finished = self.client.wait_for_result(rospy.Duration(90.0))
@@ -218,19 +220,26 @@ class TestPushSupervision(unittest.TestCase):
         self.assertLess(modes.index("pushing"), modes.index("backing_off"))
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the detour above the box")
         with self.lock:
-            self.assertLess(math.hypot(self.x - 5.0, self.y - 1.0), 0.25)
+            self.assertLess(math.hypot(self.x - GOAL[0], self.y - GOAL[1]), 0.25)
 
     def test_a_verdict_that_leaves_no_path_is_withdrawn_once(self):
-        if self.scenario != "wall_to_wall":
+        # wall_to_wall: no way round the box. goal_behind: the same box with the goal in its far half, lethal once
+        # it is found too heavy ("goal in an obstacle", random:10 of session 10's batch: a trolley pressed against
+        # the wall beside the goal).
+        if self.scenario not in ("wall_to_wall", "goal_behind"):
             self.skipTest("scenario " + self.scenario)
+        failure = "no path" if self.scenario == "wall_to_wall" else "goal in an obstacle"
         feedback, modes, _ = self.send_goal()
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED, modes)
-        self.assertIn("no path", self.client.get_goal_status_text())
+        self.assertIn(failure, self.client.get_goal_status_text())
         states = [(f.object_id, f.state) for f in feedback]
         heavy, movable = SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE
         self.assertEqual(states, [(7, heavy), (7, movable), (7, heavy)], feedback)
-        self.assertIn("no path with it lethal", feedback[1].reason)
-        self.assertEqual(modes.count("pushing"), 2, "pushed once, then once more after the withdrawal: %s" % modes)
+        self.assertIn(failure + " with it lethal", feedback[1].reason)
+        if self.scenario == "wall_to_wall":
+            self.assertEqual(modes.count("pushing"), 2, "pushed once, then once more after the withdrawal: %s" % modes)
+        else:  # the goal in the box: the pushes after the withdrawal come at it from other faces, jams first
+            self.assertGreaterEqual(modes.count("pushing"), 2, "not pushed again after the withdrawal: %s" % modes)
         rospy.sleep(0.5)
         with self.lock:
             self.assertEqual((self.cmd.linear.x, self.cmd.angular.z), (0.0, 0.0), "the robot is not stopped")
