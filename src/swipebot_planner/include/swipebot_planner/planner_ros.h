@@ -58,7 +58,7 @@ struct NodeParams
   int push_max_jams_moved = 4;            // the same for an object that moved push_jam_distance in a push
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
-  int push_heavy_retries = 1;  // times per object a verdict that leaves no path (or the goal in it) is withdrawn
+  int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
   std::string validate() const;
 };
 

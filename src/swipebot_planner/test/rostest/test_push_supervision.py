@@ -29,9 +29,9 @@ from swipebot_msgs.msg import NavigationState, ObjectFeedback, SemanticObject, S
 
 RES = 0.05
 W, H = 120, 60  # 6 m x 3 m
-BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8), "goal_behind": (2.5, 0.2, 3.0, 2.8)}
+BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8), "goal_in_box": (2.5, 0.2, 3.0, 2.8)}
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
-GOALS = {"goal_behind": (2.9, 1.0)}  # where the box stands: lethal once it is found too heavy (a push moves it away)
+GOALS = {"goal_in_box": (2.9, 1.0)}  # in the box's far half: lethal once the box is found too heavy
 GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
 LIMIT = 8.0
@@ -222,11 +222,11 @@ class TestPushSupervision(unittest.TestCase):
         with self.lock:
             self.assertLess(math.hypot(self.x - GOAL[0], self.y - GOAL[1]), 0.25)
 
-    def test_a_verdict_that_leaves_no_path_is_withdrawn_once(self):
-        # wall_to_wall: no way round the box. goal_behind: the same box with the goal in its far half, lethal once
+    def test_a_verdict_that_blocks_the_goal_is_withdrawn_once(self):
+        # wall_to_wall: no way round the box. goal_in_box: the same box with the goal in its far half, lethal once
         # it is found too heavy ("goal in an obstacle", random:10 of session 10's batch: a trolley pressed against
         # the wall beside the goal).
-        if self.scenario not in ("wall_to_wall", "goal_behind"):
+        if self.scenario not in ("wall_to_wall", "goal_in_box"):
             self.skipTest("scenario " + self.scenario)
         failure = "no path" if self.scenario == "wall_to_wall" else "goal in an obstacle"
         feedback, modes, _ = self.send_goal()
