@@ -11,13 +11,6 @@ namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/** A push within 45 degrees of a jammed one is that push again. */
-bool nearJammed(const Eigen::Vector2d& direction, const std::vector<Eigen::Vector2d>& jammed)
-{
-  return std::any_of(jammed.begin(), jammed.end(),
-                     [&direction](const Eigen::Vector2d& j) { return direction.dot(j) > kCos45; });
-}
-
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
 {
@@ -82,6 +75,12 @@ uint16_t zoneAtPoint(const SearchGrid& grid, const Eigen::Vector2d& p)
   return grid.worldToCell(p, &c) ? grid.zoneAt(c) : 0;
 }
 }  // namespace
+
+bool nearJammed(const Eigen::Vector2d& direction, const std::vector<Eigen::Vector2d>& jammed)
+{
+  return std::any_of(jammed.begin(), jammed.end(),
+                     [&direction](const Eigen::Vector2d& j) { return direction.dot(j) > kCos45; });
+}
 
 Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells)
 {

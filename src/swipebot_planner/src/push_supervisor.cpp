@@ -1,5 +1,7 @@
 #include "swipebot_planner/push_supervisor.h"
 
+#include "swipebot_planner/path_tools.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
@@ -448,7 +450,7 @@ bool JamMemory::stalled(uint32_t id, const Eigen::Vector2d& centroid, double* mo
 bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 {
   endPush(id);
-  if (!jamsLeft(id))
+  if (!jamsLeft(id) || nearJammed(direction, jammed(id)))
   {
     return false;
   }
@@ -459,7 +461,7 @@ bool JamMemory::blocked(uint32_t id, const Eigen::Vector2d& direction)
 bool JamMemory::wedged(uint32_t id, const Eigen::Vector2d& direction)
 {
   endPush(id);
-  if (!movedBefore(id) || !jamsLeft(id))
+  if (!movedBefore(id) || !jamsLeft(id) || nearJammed(direction, jammed(id)))
   {
     return false;
   }

@@ -15,6 +15,9 @@ using Path = std::vector<Eigen::Vector2d>;  // waypoints, m, map frame
 /** cos(45 degrees): two push directions closer than 45 degrees are the same push (jams, latched directions). */
 constexpr double kCos45 = 0.70710678118654752;
 
+/** direction (unit) is within 45 degrees of one of jammed (unit vectors): a push that way is that push again. */
+bool nearJammed(const Eigen::Vector2d& direction, const std::vector<Eigen::Vector2d>& jammed);
+
 /** Cell centres of an A* result, in the map frame. */
 Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells);
 

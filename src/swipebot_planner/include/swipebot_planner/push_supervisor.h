@@ -181,14 +181,17 @@ public:
   /**
    * A push of id along direction (unit) stalled without moving it, with an obstacle right ahead of it (pushBlocked):
    * true when that counts as a jam (fewer than max_jams so far), remembering direction; false when the stall
-   * counts as too heavy after all. Call after stalled() returned false.
+   * counts as too heavy after all — also when direction is within 45 degrees of a jam or avoided direction of id
+   * (jammed()): the push went that way again because no other was left, and held again it has nowhere to go from
+   * here. Call after stalled() returned false.
    */
   bool blocked(uint32_t id, const Eigen::Vector2d& direction);
   /**
    * A push of id along direction (unit) stalled without moving it, and nothing is seen right ahead of it: true when
    * it moved jam_distance under an earlier push of this goal (so it is not too heavy: something unseen holds it
    * this way, it is wedged) and jams are left (max_jams_moved), remembering direction as a jam; false when the
-   * stall counts as too heavy. Call after stalled() and blocked() returned false.
+   * stall counts as too heavy, also when direction repeats a jammed one (as blocked()). Call after stalled() and
+   * blocked() returned false.
    */
   bool wedged(uint32_t id, const Eigen::Vector2d& direction);
   /** id moved at least jam_distance within one push of this goal. */

@@ -473,6 +473,24 @@ TEST(JamMemory, AnUnmovedObjectHeldByAnObstacleIsBlockedUpToMaxJams)
   EXPECT_FALSE(never.blocked(4, Eigen::Vector2d(1.0, 0.0))) << "max_jams 0: every stall is too heavy";
 }
 
+TEST(JamMemory, HeldAgainTheWayItWasHeldBeforeIsTooHeavy)
+{
+  // random:11: a 2 kg box driven into a trolley, then pushed towards the wall four times, "blocked" each time,
+  // because no other face within 90 degrees of the plan was left. The second push that way is no new jam.
+  JamMemory jams(0.2, 2, 4);
+  const Eigen::Vector2d south(-0.08, -1.0);
+  jams.pushing(1, Eigen::Vector2d(1.0, -0.2));
+  ASSERT_TRUE(jams.stalled(1, Eigen::Vector2d(2.3, -0.37))) << "moved 1.3 m, then jammed";
+  EXPECT_TRUE(jams.blocked(1, south.normalized())) << "a new way, held: a jam";
+  jams.pushing(1, Eigen::Vector2d(2.3, -0.37));
+  EXPECT_FALSE(jams.stalled(1, Eigen::Vector2d(2.31, -0.38)));
+  EXPECT_FALSE(jams.blocked(1, Eigen::Vector2d(-0.12, -0.99).normalized()))
+      << "the same way again (9 degrees off), held again: nowhere to go from here, too heavy";
+  EXPECT_FALSE(jams.wedged(1, Eigen::Vector2d(0.3, -0.95).normalized())) << "wedged the same way: too heavy too";
+  EXPECT_TRUE(jams.wedged(1, Eigen::Vector2d(0.0, 1.0))) << "a way not tried yet is still a jam";
+  EXPECT_EQ(jams.jammed(1).size(), 3u);
+}
+
 TEST(JamMemory, AnObjectDrivenAheadAlongThePlanIsMovedFar)
 {
   JamMemory jams(0.2, 2);
