@@ -213,10 +213,11 @@ def save_curves(history, class_names, path):
     import matplotlib.pyplot as plt
 
     epochs = [h["epoch"] for h in history]
+    marker = "o"  # a run of one epoch has one point per curve: a line alone would draw nothing
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    ax1.plot(epochs, [h["train_loss"] for h in history], label="train loss (weighted CE)")
+    ax1.plot(epochs, [h["train_loss"] for h in history], marker=marker, label="train loss (weighted CE)")
     if history and "val_ce" in history[0]:
-        ax1.plot(epochs, [h["val_ce"] for h in history], label="val CE")
+        ax1.plot(epochs, [h["val_ce"] for h in history], marker=marker, label="val CE")
     ax1.set_xlabel("epoch")
     ax1.set_ylabel("cross-entropy")
     ax1.legend()
@@ -224,8 +225,8 @@ def save_curves(history, class_names, path):
     if history and "val_iou" in history[0]:
         for c, name in enumerate(class_names):
             if name:
-                ax2.plot(epochs, [100 * (h["val_iou"][c] or 0.0) for h in history], label=name)
-        ax2.plot(epochs, [100 * h["val_miou"] for h in history], "k--", label="mean")
+                ax2.plot(epochs, [100 * (h["val_iou"][c] or 0.0) for h in history], marker=marker, label=name)
+        ax2.plot(epochs, [100 * h["val_miou"] for h in history], "k--", marker=marker, label="mean")
     ax2.set_xlabel("epoch")
     ax2.set_ylabel("val IoU %")
     ax2.set_ylim(0, 100)
