@@ -332,6 +332,56 @@ bool sweepMeets(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
   return false;
 }
 
+double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
+{
+  if (a.empty() || b.empty())
+  {
+    return kInf;
+  }
+  if (convexMeet(a, b))
+  {
+    return 0.0;
+  }
+  double gap = kInf;
+  for (const auto& v : a)
+  {
+    gap = std::min(gap, distanceToPolygon(v, b));
+  }
+  for (const auto& v : b)
+  {
+    gap = std::min(gap, distanceToPolygon(v, a));
+  }
+  return gap;
+}
+
+int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double distance,
+                    const std::vector<std::vector<Eigen::Vector2d>>& others, double clearance)
+{
+  if (footprint.empty() || !(distance > 0.0))
+  {
+    return -1;
+  }
+  constexpr double kStep = 0.025;
+  const int steps = std::max(1, static_cast<int>(std::ceil(distance / kStep)));
+  std::vector<Eigen::Vector2d> moved(footprint.size());
+  for (size_t i = 0; i < others.size(); ++i)
+  {
+    const double now = footprintGap(footprint, others[i]);
+    for (int k = 1; k <= steps; ++k)
+    {
+      const Eigen::Vector2d shift = direction * (distance * k / steps);
+      std::transform(footprint.begin(), footprint.end(), moved.begin(),
+                     [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
+      const double gap = footprintGap(moved, others[i]);
+      if (gap < clearance && gap < now - 1e-6)
+      {
+        return static_cast<int>(i);
+      }
+    }
+  }
+  return -1;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)

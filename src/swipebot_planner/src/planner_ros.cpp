@@ -55,6 +55,10 @@ std::string NodeParams::validate() const
   {
     return "push_heavy_retries must be >= 0";
   }
+  if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0))
+  {
+    return "push_fragile_clearance and push_fragile_lookahead must be >= 0";
+  }
   return "";
 }
 
@@ -101,6 +105,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_redirect_distance", n.push_redirect_distance);
   get("push_block_distance", n.push_block_distance);
   get("push_heavy_retries", n.push_heavy_retries);
+  get("push_fragile_clearance", n.push_fragile_clearance);
+  get("push_fragile_lookahead", n.push_fragile_lookahead);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -548,6 +554,37 @@ std::vector<std::vector<Eigen::Vector2d>> PlannerRos::otherFootprints(uint32_t i
   return others;
 }
 
+std::string PlannerRos::fragileAhead(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
+{
+  const NodeParams& n = config_.node;
+  if (!(n.push_fragile_lookahead > 0.0))
+  {
+    return "";
+  }
+  std::vector<std::vector<Eigen::Vector2d>> fragile;
+  std::vector<uint32_t> ids;
+  for (const auto& o : objects_)
+  {
+    if (o.state == swipebot_msgs::SemanticObject::STATE_FRAGILE && o.id != object.id)
+    {
+      fragile.push_back(fromMsg(o).footprint);
+      ids.push_back(o.id);
+    }
+  }
+  const std::vector<Eigen::Vector2d> footprint = fromMsg(object).footprint;
+  const int hit = sweepApproaches(footprint, heading, n.push_fragile_lookahead, fragile, n.push_fragile_clearance);
+  if (hit < 0)
+  {
+    return "";
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "object %u pushed (%.2f, %.2f) would come within %.2f m of fragile object %u (%.2f m away)", object.id,
+                heading.x(), heading.y(), n.push_fragile_clearance, ids[static_cast<size_t>(hit)],
+                footprintGap(footprint, fragile[static_cast<size_t>(hit)]));
+  return text;
+}
+
 bool PlannerRos::heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
 {
   return pushBlocked(grid_, fromMsg(object).footprint, heading, config_.node.push_block_distance,
@@ -811,6 +848,17 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     }
   }
   obs.driving = std::abs(last_cmd_.linear) > 0.02;
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  if (decision_.mode == Mode::kPushing && last_cmd_.linear > 0.02 && obs.path_object != 0 &&
+      obs.path_object == decision_.pushed_object && obs.object_gap <= config_.supervisor.contact_distance)
+  {
+    // At the object and driving it on (not turning in place): would the next push_fragile_lookahead along the
+    // robot's heading drive it towards a fragile object?
+    if (const swipebot_msgs::SemanticObject* o = findObject(obs.path_object))
+    {
+      obs.push_hazard = fragileAhead(*o, heading);
+    }
+  }
   obs.currents_valid = true;
   obs.current = std::max(std::abs(currents_.left), std::abs(currents_.right));
   obs.current_limit = currents_.limit;
@@ -832,11 +880,27 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =
       decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
-  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
-  char jam[96] = "";
+  char jam[192] = "";
   uint32_t too_heavy = decision_.report_too_heavy ? decision_.heavy_object : 0;
   Eigen::Vector2d heavy_direction = heading;  // the way it was found too heavy
-  if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
+  if (decision_.hazard)
+  {
+    // Stopped short of a fragile object: never that way again. Pushed that way already (no other face was left),
+    // nothing pushes it clear of the fragile object from here: reported like a too-heavy one (lethal; withdrawn
+    // like one when no path is left, and pushed another way).
+    const uint32_t id = decision_.pushed_object;
+    if (nearJammed(heading, jams_.jammed(id)))
+    {
+      too_heavy = id;
+      stalled = findObject(id);
+    }
+    else
+    {
+      jams_.avoid(id, heading);
+      std::snprintf(jam, sizeof(jam), "push of object %u stopped", id);
+    }
+  }
+  else if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {
     std::snprintf(jam, sizeof(jam), "object %u jammed after moving %.2f m", stalled->id, moved);
     if (push_dirs_.count(stalled->id))
@@ -898,7 +962,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     grid_dirty_ = true;
     path_.clear();
     planner_.invalidate();
-    last_failure_ = "object " + std::to_string(too_heavy) + " too heavy: " + decision_.reason;
+    last_failure_ = "object " + std::to_string(too_heavy) +
+                    (decision_.hazard ? " cannot be pushed clear: " : " too heavy: ") + decision_.reason;
     ROS_WARN("planner: %s", last_failure_.c_str());
   }
   else if (!decision_.reason.empty() && decision_.mode == Mode::kBackingOff && decision_.reason != last_failure_)

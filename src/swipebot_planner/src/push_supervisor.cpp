@@ -301,6 +301,14 @@ Decision PushSupervisor::update(const Observation& obs)
   if (mode_ == Mode::kPushing && obs.has_path && obs.path_object == pushed_object_ &&
       obs.distance_to_object <= params_.push_start_distance)
   {
+    if (!obs.push_hazard.empty())
+    {
+      // Pushed on, the object would hit something it must not touch: stop now and back off, whatever the current
+      // says. Nothing is known about its weight.
+      Decision d = backOff(obs, obs.push_hazard, false);
+      d.hazard = true;
+      return d;
+    }
     const double limit = obs.current_limit > 0.0 ? obs.current_limit : params_.default_current_limit;
     const double threshold = params_.current_ratio * limit;
     if (obs.currents_valid && filtered_current_ > threshold)

@@ -21,9 +21,12 @@ from swipebot_bringup import evaluation as ev
 
 SUITES = {
     "paper": ["paper_1", "paper_2"],
-    "shipped": ["paper_1", "paper_2", "heavy_box", "vase_block", "impassable"],
+    "shipped": ["paper_1", "paper_2", "heavy_box", "vase_block", "vase_behind_box", "impassable"],
 }
-EXPECTED_FAILURES = {"impassable"}
+EXPECTED_FAILURES = {  # scenario: why its correct outcome is a clear failure
+    "impassable": "has no way through",
+    "vase_behind_box": "has no way through that leaves the glass vase in place",
+}
 
 
 def runs_for(args) -> list[dict]:
@@ -133,8 +136,8 @@ def main(argv=None) -> int:
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     table = ev.markdown_table(summary)
-    if any(s["scenario"] in EXPECTED_FAILURES for s in summary):
-        table += "\n`impassable` has no way through: its correct outcome is a clear failure (success 0 %).\n"
+    for name in sorted({s["scenario"] for s in summary} & EXPECTED_FAILURES.keys()):
+        table += "\n`%s` %s: its correct outcome is a clear failure (success 0 %%).\n" % (name, EXPECTED_FAILURES[name])
     with open(os.path.join(args.out, "summary.md"), "w") as f:
         f.write(table)
     print(table)

@@ -93,6 +93,18 @@ bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
 bool sweepMeets(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction,
                 double distance, const std::vector<std::vector<Eigen::Vector2d>>& others);
 
+/** Distance (m) between two convex polygons: 0 when they meet, else the least distance from a vertex of one to the
+ *  other (exact for convex polygons). Infinite when either is empty. */
+double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
+
+/**
+ * The first of others (convex footprints: the fragile objects) that the footprint, pushed up to distance (m) along
+ * direction (unit), comes nearer than clearance (m) to, and nearer than it is now (a push away from or past one it
+ * already stands near approaches nothing); checked every 2.5 cm. -1 when none (or distance 0).
+ */
+int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double distance,
+                    const std::vector<std::vector<Eigen::Vector2d>>& others, double clearance);
+
 /**
  * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of
  * the raw costmap farther than margin from it (as sweepClear) or one of others (other objects' footprints, which

@@ -59,6 +59,8 @@ struct NodeParams
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
+  double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
+  double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
   std::string validate() const;
 };
 
@@ -114,6 +116,9 @@ private:
   /** A stalled push of object by the robot facing heading (unit): an obstacle within push_block_distance ahead of
    *  the object along heading (pushBlocked: lethal cells, other tracked objects) held it. */
   bool heldByObstacle(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
+  /** Pushing object with the robot facing heading (unit): why the next push_fragile_lookahead would bring it nearer
+   *  than push_fragile_clearance to a fragile tracked object (sweepApproaches), empty when it would not. */
+  std::string fragileAhead(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
   /**
    * Replace the crossing of the next pushed object's zone in path_ by a straight push through its centroid,
    * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line

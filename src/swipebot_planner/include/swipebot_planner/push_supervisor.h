@@ -70,6 +70,8 @@ struct Observation
   double current = 0.0;                  // A, max(left, right)
   double current_limit = 0.0;            // A, the driver's limit from the message
   Eigen::Vector2d position{ 0.0, 0.0 };  // m, map frame
+  std::string push_hazard;               // non-empty while pushing: the push would drive the object towards something
+                                         //   it must not touch (a fragile object); the supervisor backs off at once
 };
 
 struct Decision
@@ -85,6 +87,7 @@ struct Decision
   bool pressed = true;  // with report_too_heavy: the push pressed the object (false: a stall for lack of progress with
                         //   the current never above contact_current_ratio * limit, its weight unknown)
   bool oscillating = false;  // this cycle: the robot dithered in place approaching pushed_object (0 = none)
+  bool hazard = false;       // this cycle: the push of pushed_object stopped for Observation::push_hazard (reason)
   std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
                              // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
 };

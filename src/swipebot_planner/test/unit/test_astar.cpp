@@ -628,6 +628,27 @@ TEST(PathTools, PushRoomStopsAtAMovableNeighbourTheCostmapDoesNotShow)
   EXPECT_TRUE(sweepMeets(grid, b.footprint, right, 0.05, { touching.footprint })) << "overlapping already";
 }
 
+TEST(PathTools, APushTowardsAFragileObjectIsSeenBeforeItGetsNearerThanTheClearance)
+{
+  // A 0.4 m box with a vase (0.2 m square) 0.4 m ahead of it (+x), its lower edge 0.05 m above the box's upper one (the
+  // box's corner leads): random:93, where a pushed box drove a vase 7.8 cm.
+  const MovableObject b = box(5, 2.0, 0.5, 2.4, 0.9, 2.0);
+  const MovableObject vase = box(6, 2.8, 0.95, 3.0, 1.15, 2.0);
+  EXPECT_NEAR(footprintGap(b.footprint, vase.footprint), std::hypot(0.4, 0.05), 1e-9);
+  EXPECT_EQ(footprintGap(b.footprint, b.footprint), 0.0);
+  const Eigen::Vector2d right(1.0, 0.0), left(-1.0, 0.0), down(0.0, -1.0);
+  const std::vector<std::vector<Eigen::Vector2d>> fragile = { vase.footprint };
+  EXPECT_EQ(sweepApproaches(b.footprint, right, 0.2, fragile, 0.15), -1) << "0.2 m on it is still 0.2 m away";
+  EXPECT_EQ(sweepApproaches(b.footprint, right, 0.3, fragile, 0.15), 0) << "0.3 m on, 0.1 m away";
+  EXPECT_EQ(sweepApproaches(b.footprint, left, 1.0, fragile, 0.6), -1) << "pushed away from it";
+  EXPECT_EQ(sweepApproaches(b.footprint, down, 1.0, fragile, 0.6), -1) << "pushed past it, not nearer";
+  EXPECT_EQ(sweepApproaches(b.footprint, right, 0.0, fragile, 0.6), -1) << "distance 0: off";
+  // Standing 0.1 m from it already: a push along it (nearer) stops, one away from it does not.
+  const MovableObject beside = box(7, 2.3, 0.5, 2.7, 0.9, 2.0);
+  EXPECT_EQ(sweepApproaches(beside.footprint, right, 0.05, fragile, 0.15), 0);
+  EXPECT_EQ(sweepApproaches(beside.footprint, down, 0.2, fragile, 0.15), -1);
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a

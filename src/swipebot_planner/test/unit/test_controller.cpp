@@ -153,6 +153,36 @@ TEST(PushSupervisor, SustainedCurrentAbortsReportsBacksOffAndReplans)
   EXPECT_EQ(sup.update(free_path).mode, Mode::kFollowing);
 }
 
+TEST(PushSupervisor, AHazardAheadStopsThePushAtOnceWithoutAVerdict)
+{
+  PushSupervisor sup;
+  double t = 0.0, x = 0.0;
+  Decision d;
+  for (; t < 1.0; t += 0.02, x += 0.0024)
+  {
+    d = sup.update(pushingObs(t, 3.0, x));
+  }
+  ASSERT_EQ(d.mode, Mode::kPushing);
+  EXPECT_FALSE(d.hazard);
+  Observation o = pushingObs(t += 0.02, 3.0, x);
+  o.push_hazard = "object 7 pushed (1.00, 0.00) would come within 0.15 m of fragile object 3";
+  d = sup.update(o);
+  EXPECT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_TRUE(d.hazard);
+  EXPECT_TRUE(d.reverse);
+  EXPECT_FALSE(d.report_too_heavy) << "nothing is known about its weight";
+  EXPECT_EQ(d.pushed_object, 7u);
+  EXPECT_EQ(d.reason, o.push_hazard);
+  // Approaching (not yet pushing), a hazard is not the supervisor's to act on.
+  PushSupervisor fresh;
+  Observation far = pushingObs(0.0, 0.0, 0.0);
+  far.distance_to_object = 1.0;
+  far.push_hazard = o.push_hazard;
+  d = fresh.update(far);
+  EXPECT_EQ(d.mode, Mode::kApproaching);
+  EXPECT_FALSE(d.hazard);
+}
+
 TEST(PushSupervisor, AStallAwayFromTheObjectIsNotTheObjects)
 {
   // paper_2, box against the wall: turning in behind it the robot scrapes the wall 0.43 m short of the box, in

@@ -65,7 +65,7 @@ def test_malformed_file_on_disk(tmp_path):
 
 def test_shipped_scenarios_load_and_are_sane():
     names = shipped_scenarios()
-    for required in ("paper_1", "paper_2", "heavy_box", "vase_block", "impassable"):
+    for required in ("paper_1", "paper_2", "heavy_box", "vase_block", "vase_behind_box", "impassable"):
         assert required in names
     for name in names:
         sc = load_scenario(name)
