@@ -647,6 +647,11 @@ TEST(PathTools, APushTowardsAFragileObjectIsSeenBeforeItGetsNearerThanTheClearan
   const MovableObject beside = box(7, 2.3, 0.5, 2.7, 0.9, 2.0);
   EXPECT_EQ(sweepApproaches(beside.footprint, right, 0.05, fragile, 0.15), 0);
   EXPECT_EQ(sweepApproaches(beside.footprint, down, 0.2, fragile, 0.15), -1);
+  // Touching it (the footprints overlap by 5 cm): towards it stops, away from it does not.
+  const MovableObject touching = box(8, 2.45, 0.6, 2.85, 1.0, 2.0);
+  EXPECT_EQ(footprintGap(touching.footprint, vase.footprint), 0.0);
+  EXPECT_EQ(sweepApproaches(touching.footprint, right, 0.2, fragile, 0.15), 0);
+  EXPECT_EQ(sweepApproaches(touching.footprint, left, 0.2, fragile, 0.15), -1);
 }
 
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
