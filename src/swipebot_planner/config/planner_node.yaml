@@ -52,6 +52,10 @@ push_fragile_lookahead: 0.2     #   m: while pushing, the object's footprint mov
                                 #   checked; nearer than the clearance (and nearer than now) stops the push at once and
                                 #   backs off, and that way is avoided from now on; stopped that way again (no other face
                                 #   left), the object is reported like a too-heavy one (0 = off)
+push_goal_clearance: 0.3        # m: a push whose object, swept push_sweep_distance on in the robot's heading, would come
+                                #   this near the goal point (and nearer than now) is pushed onto the goal: another face
+                                #   is pushed instead, as after push_redirect_distance (side with room; carry on when
+                                #   none has room, once per direction). The robot cannot stand where the object rests (0 = off)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -55,9 +55,9 @@ std::string NodeParams::validate() const
   {
     return "push_heavy_retries must be >= 0";
   }
-  if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0))
+  if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0) || !(push_goal_clearance >= 0.0))
   {
-    return "push_fragile_clearance and push_fragile_lookahead must be >= 0";
+    return "push_fragile_clearance, push_fragile_lookahead and push_goal_clearance must be >= 0";
   }
   return "";
 }
@@ -107,6 +107,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_heavy_retries", n.push_heavy_retries);
   get("push_fragile_clearance", n.push_fragile_clearance);
   get("push_fragile_lookahead", n.push_fragile_lookahead);
+  get("push_goal_clearance", n.push_goal_clearance);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -341,6 +342,7 @@ void PlannerRos::goalCallback()
   supervisor_.reset();
   planner_.invalidate();
   push_dirs_.clear();
+  onto_goal_.clear();
   latched_since_.clear();
   lined_up_.clear();
   jams_.reset();
@@ -686,12 +688,20 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   path_ = std::move(aligned);
 }
 
-void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead)
+bool PlannerRos::pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
 {
-  // Pushed push_redirect_distance along `ahead` and the plan still goes through it: the push drives it ahead of
-  // the robot instead of out of the way. Push it another way if another face (the side with more room) pushes
-  // clear and has push_jam_distance of room (not the wall right beside it); otherwise carry on (the next check
-  // comes after as far again).
+  const NodeParams& n = config_.node;
+  const std::vector<Eigen::Vector2d> goal = { Eigen::Vector2d(goal_.pose.position.x, goal_.pose.position.y) };
+  return n.push_goal_clearance > 0.0 && sweepApproaches(fromMsg(object).footprint, heading, n.push_sweep_distance,
+                                                        { goal }, n.push_goal_clearance) >= 0;
+}
+
+bool PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead,
+                              const char* why)
+{
+  // The push drives the object ahead of the robot instead of out of the way (pushed push_redirect_distance with the
+  // plan still through it, or onto the goal). Push it another way if another face (the side with more room) pushes
+  // clear and has push_jam_distance of room (not the wall right beside it); otherwise carry on.
   const MovableObject movable = fromMsg(object);
   std::vector<Eigen::Vector2d> excluded = jams_.jammed(object.id);
   excluded.push_back(ahead);
@@ -701,7 +711,7 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
                      config_.grid.footprint_margin, excluded) ||
       other.dot(ahead) > kCos45)
   {
-    return;
+    return false;
   }
   // pushDirection leans to the side the plan leans to; a sideways push goes to the side with room (not the wall or
   // another object right beside it), and needs push_jam_distance of it.
@@ -714,14 +724,14 @@ void PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   if (!sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin) ||
       pushRoom(grid_, movable.footprint, other, reach, others) < n.push_jam_distance)
   {
-    return;
+    return false;
   }
   jams_.avoid(object.id, ahead);
   push_dirs_.erase(object.id);
   lined_up_.erase(object.id);
   force_replan_ = true;
-  ROS_INFO("planner: object %u pushed %.1f m and still on the plan, pushing it (%.2f, %.2f) instead", object.id,
-           n.push_redirect_distance, other.x(), other.y());
+  ROS_INFO("planner: object %u %s, pushing it (%.2f, %.2f) instead", object.id, why, other.x(), other.y());
+  return true;
 }
 
 bool PlannerRos::retryHeavy(const ros::Time& now, PlanStatus status)
@@ -871,9 +881,21 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       const Eigen::Vector2d centroid(o->centroid.x, o->centroid.y);
       jams_.pushing(o->id, centroid);
       Eigen::Vector2d ahead;
+      char why[64];
       if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
       {
-        redirectPush(*o, ahead);
+        std::snprintf(why, sizeof(why), "pushed %.1f m and still on the plan", config_.node.push_redirect_distance);
+        redirectPush(*o, ahead, why);
+      }
+      else if (last_cmd_.linear > 0.02 && obs.object_gap <= config_.supervisor.contact_distance &&
+               !(onto_goal_.count(o->id) && onto_goal_[o->id].dot(heading) > kCos45) && pushedOntoGoal(*o, heading))
+      {
+        // Pushed on, it would come to rest on the goal (random:51, 58, 88, 89: "goal in an obstacle" with the
+        // object 0.2-0.5 m from the goal): off to the side instead, once per direction.
+        if (!redirectPush(*o, heading, "pushed onto the goal"))
+        {
+          onto_goal_[o->id] = heading;
+        }
       }
     }
   }

@@ -94,7 +94,7 @@ bool sweepMeets(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
                 double distance, const std::vector<std::vector<Eigen::Vector2d>>& others);
 
 /** Distance (m) between two convex polygons: 0 when they meet, else the least distance from a vertex of one to the
- *  other (exact for convex polygons). Infinite when either is empty. */
+ *  other (exact for convex polygons; a polygon of one point is that point). Infinite when either is empty. */
 double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
 
 /**

@@ -61,6 +61,7 @@ struct NodeParams
   int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
   double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
   double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
+  double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
   std::string validate() const;
 };
 
@@ -125,9 +126,13 @@ private:
    * already. Leaves path_ as it is when there is no such object or no way to line up.
    */
   void alignPush(const Eigen::Vector2d& robot);
-  /** The pushed object moved push_redirect_distance along ahead with the plan still through it: push it
-   *  another way when another face pushes clear (JamMemory::addJam), else carry on. */
-  void redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead);
+  /** The push drives the object ahead of the robot along ahead instead of out of the way (why: it moved
+   *  push_redirect_distance with the plan still through it, or it is being pushed onto the goal): push it another
+   *  way when another face pushes clear and has room (ahead avoided from now on) and return true, else carry on. */
+  bool redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead, const char* why);
+  /** Pushing object with the robot facing heading (unit): its footprint swept push_sweep_distance on comes nearer
+   *  than push_goal_clearance to the goal point, and nearer than it is now. */
+  bool pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
    *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
@@ -153,6 +158,7 @@ private:
   AStarPlanner planner_;
   AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
+  std::map<uint32_t, Eigen::Vector2d> onto_goal_;  // a push onto the goal that could not be redirected: carry on
   struct LatchedSince
   {
     Eigen::Vector2d direction;  // unit

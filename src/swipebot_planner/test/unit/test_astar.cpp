@@ -652,6 +652,12 @@ TEST(PathTools, APushTowardsAFragileObjectIsSeenBeforeItGetsNearerThanTheClearan
   EXPECT_EQ(footprintGap(touching.footprint, vase.footprint), 0.0);
   EXPECT_EQ(sweepApproaches(touching.footprint, right, 0.2, fragile, 0.15), 0);
   EXPECT_EQ(sweepApproaches(touching.footprint, left, 0.2, fragile, 0.15), -1);
+  // A point (the goal) 0.6 m ahead of the box: pushed 0.5 m on it comes within 0.3 m of it; pushed up, it does not.
+  const std::vector<std::vector<Eigen::Vector2d>> goal = { { Eigen::Vector2d(3.0, 0.7) } };
+  EXPECT_NEAR(footprintGap(b.footprint, goal[0]), 0.6, 1e-9);
+  EXPECT_EQ(sweepApproaches(b.footprint, right, 0.5, goal, 0.3), 0);
+  EXPECT_EQ(sweepApproaches(b.footprint, right, 0.2, goal, 0.3), -1);
+  EXPECT_EQ(sweepApproaches(b.footprint, Eigen::Vector2d(0.0, 1.0), 0.5, goal, 0.3), -1);
 }
 
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
