@@ -364,19 +364,11 @@ int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::
   constexpr double kStep = 0.025;
   const int steps = std::max(1, static_cast<int>(std::ceil(distance / kStep)));
   std::vector<Eigen::Vector2d> moved(footprint.size());
-  const auto mean = [](const std::vector<Eigen::Vector2d>& polygon)
-  {
-    Eigen::Vector2d sum(0.0, 0.0);
-    for (const auto& v : polygon)
-    {
-      sum += v;
-    }
-    return Eigen::Vector2d(sum / static_cast<double>(polygon.size()));
-  };
+  const Eigen::Vector2d centroid = pushLine(footprint, direction).centroid;
   for (size_t i = 0; i < others.size(); ++i)
   {
     const double now = footprintGap(footprint, others[i]);
-    if (now == 0.0 && !others[i].empty() && direction.dot(mean(others[i]) - mean(footprint)) > 0.0)
+    if (now == 0.0 && !others[i].empty() && direction.dot(pushLine(others[i], direction).centroid - centroid) > 0.0)
     {
       return static_cast<int>(i);  // touching it already (or the footprints overlap): any push towards it
     }

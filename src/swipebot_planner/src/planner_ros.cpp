@@ -859,11 +859,12 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   obs.driving = std::abs(last_cmd_.linear) > 0.02;
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
-  if (decision_.mode == Mode::kPushing && last_cmd_.linear > 0.02 && obs.path_object != 0 &&
-      obs.path_object == decision_.pushed_object && obs.object_gap <= config_.supervisor.contact_distance)
+  // At the object and driving it on (not turning in place): the pushes the fragile and goal checks look ahead of.
+  const bool driving_on = last_cmd_.linear > 0.02 && obs.object_gap <= config_.supervisor.contact_distance;
+  if (decision_.mode == Mode::kPushing && driving_on && obs.path_object != 0 &&
+      obs.path_object == decision_.pushed_object)
   {
-    // At the object and driving it on (not turning in place): would the next push_fragile_lookahead along the
-    // robot's heading drive it towards a fragile object?
+    // Would the next push_fragile_lookahead along the robot's heading drive it towards a fragile object?
     if (const swipebot_msgs::SemanticObject* o = findObject(obs.path_object))
     {
       obs.push_hazard = fragileAhead(*o, heading);
@@ -887,8 +888,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         std::snprintf(why, sizeof(why), "pushed %.1f m and still on the plan", config_.node.push_redirect_distance);
         redirectPush(*o, ahead, why);
       }
-      else if (last_cmd_.linear > 0.02 && obs.object_gap <= config_.supervisor.contact_distance &&
-               !(onto_goal_.count(o->id) && onto_goal_[o->id].dot(heading) > kCos45) && pushedOntoGoal(*o, heading))
+      else if (driving_on && !(onto_goal_.count(o->id) && onto_goal_[o->id].dot(heading) > kCos45) &&
+               pushedOntoGoal(*o, heading))
       {
         // Pushed on, it would come to rest on the goal (random:51, 58, 88, 89: "goal in an obstacle" with the
         // object 0.2-0.5 m from the goal): off to the side instead, once per direction.

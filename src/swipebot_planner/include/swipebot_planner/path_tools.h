@@ -101,7 +101,7 @@ double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eig
  * The first of others (convex footprints: the fragile objects) that the footprint, pushed up to distance (m) along
  * direction (unit), comes nearer than clearance (m) to, and nearer than it is now (a push away from or past one it
  * already stands near approaches nothing); checked every 2.5 cm. Touching one already (footprintGap 0), any push with
- * a component towards its vertex mean approaches it. -1 when none (or distance 0).
+ * a component towards its centroid (pushLine's) approaches it. -1 when none (or distance 0).
  */
 int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double distance,
                     const std::vector<std::vector<Eigen::Vector2d>>& others, double clearance);
