@@ -4,6 +4,7 @@ load_scenario, paces the physics at ~real_time_factor. Topic table: docs/archite
 from __future__ import annotations
 
 import math
+import queue
 import threading
 import time
 
@@ -35,7 +36,10 @@ class SimNode:
         scenario = load_scenario(params.scenario)  # ScenarioError: nothing starts
         self.world = World(scenario, params.world, seed=params.seed)
         self.camera = CameraWorker(self.world, params.seed, params.camera_workers) if params.camera_workers else None
-        self.lock = threading.Lock()
+        # Callbacks hand their work to the physics loop, which runs it between two steps. (A lock
+        # shared with the loop starves them: the loop takes it again right after each step, and at
+        # real_time_factor 0 a /cmd_vel waited for seconds while the robot drove on.)
+        self.calls: queue.SimpleQueue = queue.SimpleQueue()
         self.max_push_force = 2 * params.world.robot.wheel_torque_limit / params.world.robot.wheel_radius
         self._masses()
         pub = rospy.Publisher
@@ -73,14 +77,38 @@ class SimNode:
         if not (math.isfinite(msg.linear.x) and math.isfinite(msg.angular.z)):
             rospy.logwarn_throttle(5.0, "sim_node: ignoring non-finite /cmd_vel (%r, %r)", msg.linear.x, msg.angular.z)
             return
-        with self.lock:
-            self.world.set_cmd_vel(msg.linear.x, msg.angular.z)
+        self.calls.put(lambda: self.world.set_cmd_vel(msg.linear.x, msg.angular.z))
+
+    def in_loop(self, work) -> bool:
+        """Run work() on the physics loop between two steps and wait for it (service threads); False
+        when the node shut down first. An exception of work() is raised here, not in the loop."""
+        done = threading.Event()
+        failure = []
+
+        def call():
+            try:
+                work()
+            except Exception as exc:  # handed to the caller's thread
+                failure.append(exc)
+            finally:
+                done.set()
+
+        self.calls.put(call)
+        while not done.wait(0.1):
+            if rospy.is_shutdown():
+                return False
+        if failure:
+            raise failure[0]
+        return True
+
+    def _reset(self) -> None:
+        self.world.reset()
+        if self.camera is not None:
+            self.camera.load(self.world.scenario, self.world.seed)
 
     def on_reset(self, _req) -> TriggerResponse:
-        with self.lock:
-            self.world.reset()
-            if self.camera is not None:
-                self.camera.load(self.world.scenario, self.world.seed)
+        if not self.in_loop(self._reset):
+            return TriggerResponse(False, "sim_node is shutting down")
         return TriggerResponse(True, "reloaded scenario %s" % self.world.scenario.name)
 
     def on_load(self, req) -> LoadScenarioResponse:
@@ -89,11 +117,15 @@ class SimNode:
         except ScenarioError as exc:
             rospy.logerr("sim_node: %s", exc)
             return LoadScenarioResponse(False, str(exc))
-        with self.lock:
+
+        def load():
             self.world.load(scenario, self.params.seed)
             if self.camera is not None:
                 self.camera.load(scenario, self.params.seed)
             self._masses()
+
+        if not self.in_loop(load):
+            return LoadScenarioResponse(False, "sim_node is shutting down")
         return LoadScenarioResponse(True, "loaded scenario %s" % scenario.name)
 
     # -- main loop ------------------------------------------------------------------------------
@@ -150,16 +182,17 @@ class SimNode:
         rtf = self.params.real_time_factor
         wall0, sim0 = time.monotonic(), self.world.time
         while not rospy.is_shutdown():
-            with self.lock:
-                self.world.step(1)
-                try:
-                    self.publish_due()
-                except (EOFError, OSError) as exc:  # a camera worker process is gone
-                    if rospy.is_shutdown():
-                        break
-                    rospy.logfatal("sim_node: camera worker failed: %r", exc)
-                    raise
-                sim = self.world.time
+            while not self.calls.empty():
+                self.calls.get_nowait()()
+            self.world.step(1)
+            try:
+                self.publish_due()
+            except (EOFError, OSError) as exc:  # a camera worker process is gone
+                if rospy.is_shutdown():
+                    break
+                rospy.logfatal("sim_node: camera worker failed: %r", exc)
+                raise
+            sim = self.world.time
             if rtf > 0:
                 ahead = (sim - sim0) / rtf - (time.monotonic() - wall0)
                 if ahead > 0:
