@@ -37,6 +37,7 @@ add_library(${PROJECT_NAME}_core
   src/astar_planner.cpp
   src/path_tools.cpp
   src/pure_pursuit.cpp
+  src/push_outcome.cpp
   src/push_supervisor.cpp
   src/search_grid.cpp
 )
@@ -70,6 +71,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_astar ${PROJECT_NAME}_core)
   catkin_add_gtest(${PROJECT_NAME}_test_controller test/unit/test_controller.cpp)
   target_link_libraries(${PROJECT_NAME}_test_controller ${PROJECT_NAME}_core)
+  catkin_add_gtest(${PROJECT_NAME}_test_push_outcome test/unit/test_push_outcome.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_push_outcome ${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/planner_node.test)

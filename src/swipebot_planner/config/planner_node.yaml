@@ -56,6 +56,12 @@ push_goal_clearance: 0.3        # m: a push whose object, swept push_sweep_dista
                                 #   this near the goal point (and nearer than now) is pushed onto the goal: another face
                                 #   is pushed instead, as after push_redirect_distance (side with room; carry on when
                                 #   none has room, once per direction). The robot cannot stand where the object rests (0 = off)
+push_outcome_distance: 3.0      # m: before a new push the object is swept this far along it, in steps of
+push_outcome_step: 0.25         #   m: at each step (up to where it would run into an obstacle or another object) it
+                                #   is blocked there and A* asked for a way past it to the goal. When no step opens one,
+                                #   the other faces within 90 degrees are tried; when none does and the robot has a way
+                                #   round the object, it is set aside (planned round, not pushed); with no way round it
+                                #   is pushed as planned (0 = off)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -59,6 +59,10 @@ std::string NodeParams::validate() const
   {
     return "push_fragile_clearance, push_fragile_lookahead and push_goal_clearance must be >= 0";
   }
+  if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0))
+  {
+    return "push_outcome_distance must be >= 0, push_outcome_step > 0";
+  }
   return "";
 }
 
@@ -108,6 +112,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_fragile_clearance", n.push_fragile_clearance);
   get("push_fragile_lookahead", n.push_fragile_lookahead);
   get("push_goal_clearance", n.push_goal_clearance);
+  get("push_outcome_distance", n.push_outcome_distance);
+  get("push_outcome_step", n.push_outcome_step);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -231,6 +237,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     tf_listener_(tf_buffer_),
     planner_(config.astar),
     approach_planner_(config.astar),
+    outcome_planner_(config.astar),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
     jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
@@ -343,6 +350,9 @@ void PlannerRos::goalCallback()
   planner_.invalidate();
   push_dirs_.clear();
   onto_goal_.clear();
+  set_aside_.clear();
+  way_opens_.clear();
+  outcome_released_.clear();
   latched_since_.clear();
   lined_up_.clear();
   jams_.reset();
@@ -433,7 +443,11 @@ void PlannerRos::rebuildGrid()
   {
     // A withdrawn verdict makes the object movable again before the costmap has heard of it.
     const bool withdrawn = o.state == swipebot_msgs::SemanticObject::STATE_TOO_HEAVY && heavy_verdicts_.withdrawn(o.id);
-    if ((o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0) || withdrawn)
+    if (set_aside_.count(o.id) != 0)
+    {
+      blocked.push_back(fromMsg(o));  // no push opens a way past it: the plan goes round it
+    }
+    else if ((o.state == swipebot_msgs::SemanticObject::STATE_MOVABLE && heavy_.count(o.id) == 0) || withdrawn)
     {
       movable.push_back(fromMsg(o));
     }
@@ -451,6 +465,7 @@ void PlannerRos::rebuildGrid()
     heavy.push_back(o);
   }
   SearchGrid next = buildSearchGrid(*costs_, movable, blocked, config_.grid, heavy);
+  world_ = PlanningWorld{ *costs_, config_.grid, std::move(movable), std::move(blocked), std::move(heavy) };
   // An unchanged world keeps the grid's version, so the planner answers replans from its previous search.
   const bool same = have_grid_ && next.width == grid_.width && next.height == grid_.height &&
                     next.resolution == grid_.resolution && next.origin_x == grid_.origin_x &&
@@ -530,7 +545,13 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   failing_since_ = ros::Time();
   if (config_.node.align_push)
   {
+    const size_t set_aside = set_aside_.size();
     alignPush(start);
+    if (set_aside_.size() != set_aside)  // no push of the next object opens a way past it: plan round it
+    {
+      rebuildGrid();
+      return replan(pose, now);
+    }
   }
   pursuit_.setPath(path_);
   plan_pub_.publish(toMsg(path_, config_.node.global_frame, now));
@@ -615,7 +636,8 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   {
     Eigen::Vector2d direction;
     if (!pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction, n.push_sweep_distance,
-                       config_.grid.footprint_margin, jams_.jammed(id)))
+                       config_.grid.footprint_margin, jams_.jammed(id)) ||
+        !pushOpensWay(id, robot, &direction))
     {
       return;
     }
@@ -686,6 +708,77 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   aligned.push_back(through);
   aligned.insert(aligned.end(), rest.begin(), rest.end());
   path_ = std::move(aligned);
+}
+
+bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction)
+{
+  const NodeParams& n = config_.node;
+  if (!(n.push_outcome_distance > 0.0) || outcome_released_.count(id) != 0 || !world_.find(id))
+  {
+    return true;
+  }
+  const ros::WallTime started = ros::WallTime::now();
+  const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+  PushOutcomeParams params;
+  params.step = n.push_outcome_step;
+  params.max_distance = n.push_outcome_distance;
+  params.margin = config_.grid.footprint_margin;
+  const std::vector<Eigen::Vector2d>& footprint = world_.find(id)->footprint;
+  std::vector<Eigen::Vector2d> excluded = jams_.jammed(id);
+  Eigen::Vector2d candidate = *direction;
+  std::string tried;
+  for (;;)  // the face chosen, then the others within 90 degrees of the crossing
+  {
+    const PushOutcome outcome = pushOutcome(world_, id, candidate, robot, goal, &outcome_planner_, params);
+    if (outcome.clears())
+    {
+      if (const swipebot_msgs::SemanticObject* o = findObject(id))
+      {
+        way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, outcome.clears_at };
+      }
+      if (!tried.empty())
+      {
+        ROS_INFO(
+            "planner: pushing object %u %s leaves no way past it; pushing it (%.2f, %.2f) instead (a way "
+            "opens after %.2f m; %.0f ms)",
+            id, tried.c_str(), candidate.x(), candidate.y(), outcome.clears_at,
+            (ros::WallTime::now() - started).toSec() * 1e3);
+        jams_.avoid(id, *direction);
+        *direction = candidate;
+      }
+      return true;
+    }
+    char text[96];
+    std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) (room %.2f m)", tried.empty() ? "" : ", ", candidate.x(),
+                  candidate.y(), outcome.room);
+    tried += text;
+    excluded.push_back(candidate);
+    Eigen::Vector2d next;
+    if (!pushDirection(grid_, path_, id, footprint, n.push_snap_angle, &next, n.push_sweep_distance,
+                       config_.grid.footprint_margin, excluded) ||
+        std::any_of(excluded.begin(), excluded.end(),
+                    [&next](const Eigen::Vector2d& e) { return next.dot(e) > kCos45; }))
+    {
+      break;
+    }
+    candidate = next;
+  }
+  way_opens_.erase(id);
+  const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
+  if (wayAround(world_, id, robot, goal, &outcome_planner_))
+  {
+    ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
+    set_aside_.insert(id);
+    grid_dirty_ = true;
+    force_replan_ = true;
+    return false;
+  }
+  ROS_INFO(
+      "planner: no push of object %u opens a way past it (%s) and there is no way round: pushing it as planned "
+      "(%.0f ms)",
+      id, tried.c_str(), ms);
+  outcome_released_.insert(id);
+  return true;
 }
 
 bool PlannerRos::pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
@@ -811,7 +904,17 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   bool plan_failed = false;
   if (due && decision_.mode != Mode::kBackingOff)
   {
-    if (!replan(pose, now))
+    if (!replan(pose, now) && !set_aside_.empty())
+    {
+      // Going round the objects set aside failed after all (the way round closed): push them as planned.
+      ROS_INFO("planner: %s going round %zu object(s) set aside: pushing them as planned", toString(last_status_),
+               set_aside_.size());
+      outcome_released_.insert(set_aside_.begin(), set_aside_.end());
+      set_aside_.clear();
+      rebuildGrid();
+      replan(pose, now);
+    }
+    if (last_status_ != PlanStatus::kSuccess)
     {
       path_.clear();
       pursuit_.reset();
@@ -883,7 +986,20 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       jams_.pushing(o->id, centroid);
       Eigen::Vector2d ahead;
       char why[64];
-      if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
+      const auto opens = way_opens_.find(o->id);
+      if (opens != way_opens_.end() &&
+          (centroid - opens->second.from).dot(opens->second.direction) >= opens->second.distance)
+      {
+        // As far as the look-ahead found the way past it open: go round it rather than drive it on along the plan
+        // (into the next gap). Released again when that way turns out closed.
+        ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
+                 opens->second.distance);
+        way_opens_.erase(opens);
+        set_aside_.insert(o->id);
+        grid_dirty_ = true;
+        force_replan_ = true;
+      }
+      else if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
       {
         std::snprintf(why, sizeof(why), "pushed %.1f m and still on the plan", config_.node.push_redirect_distance);
         redirectPush(*o, ahead, why);

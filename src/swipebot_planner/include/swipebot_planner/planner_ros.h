@@ -25,6 +25,7 @@
 #include "swipebot_planner/astar_planner.h"
 #include "swipebot_planner/path_tools.h"
 #include "swipebot_planner/pure_pursuit.h"
+#include "swipebot_planner/push_outcome.h"
 #include "swipebot_planner/push_supervisor.h"
 #include "swipebot_planner/search_grid.h"
 
@@ -62,6 +63,8 @@ struct NodeParams
   double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
   double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
+  double push_outcome_distance = 3.0;     // m: a new push is looked ahead this far for a way past the object (0 = off)
+  double push_outcome_step = 0.25;        // m between the pushed places looked at
   std::string validate() const;
 };
 
@@ -133,6 +136,15 @@ private:
   /** Pushing object with the robot facing heading (unit): its footprint swept push_sweep_distance on comes nearer
    *  than push_goal_clearance to the goal point, and nearer than it is now. */
   bool pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
+  /**
+   * A new push of object id along *direction, with the robot at robot: does some push of up to push_outcome_distance
+   * open a way past it to the goal (pushOutcome)? If not, the other faces within 90 degrees of the crossing are looked
+   * at; the first that does replaces *direction (the first way is avoided), and how far it must go is kept
+   * (way_opens_: pushed that far, the object is set aside and the robot goes round it). When none does and the robot
+   * has a way round the object, it is set aside (set_aside_: blocked for the planner, so that the replan goes round it)
+   * and the result is false; with no way round either it is pushed as planned and not looked at again for this goal.
+   */
+  bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
    *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
@@ -156,7 +168,19 @@ private:
   ros::Timer timer_;
 
   AStarPlanner planner_;
-  AStarPlanner approach_planner_;                  // to pre-push poses (keeps planner_'s search for the goal)
+  AStarPlanner approach_planner_;  // to pre-push poses (keeps planner_'s search for the goal)
+  AStarPlanner outcome_planner_;   // look-ahead of pushes (pushOpensWay)
+  PlanningWorld world_;            // what grid_ was built from (hypothetical grids of pushes)
+  std::set<uint32_t> set_aside_;   // blocked while a way round exists: no push opens a way past them,
+                                   //   or pushed as far as the look-ahead found the way open
+  struct WayOpens
+  {
+    Eigen::Vector2d from;       // centroid when the push was looked at
+    Eigen::Vector2d direction;  // unit
+    double distance = 0.0;      // m along direction after which the way past it is open
+  };
+  std::map<uint32_t, WayOpens> way_opens_;         // the current push of each object, as looked ahead
+  std::set<uint32_t> outcome_released_;            // pushed as planned (no way round): not looked at again
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
   std::map<uint32_t, Eigen::Vector2d> onto_goal_;  // a push onto the goal that could not be redirected: carry on
   struct LatchedSince

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/search_grid.h"
+
+// ROS-free look-ahead of where a push leaves the way: the object is swept along the push direction and, at each
+// step, blocked where it would stand, and the planner asked whether the robot then gets past it to the goal. A push
+// along a corridor that runs the object into the only gap (a barrel, a heavy box, a narrowing) before the way past
+// it opens is a dead end: the robot cannot pull it back (the recurring random-corridor failure of sessions 7-12).
+namespace swipebot_planner
+{
+struct PushOutcomeParams
+{
+  double step = 0.25;            // m between the pushed places tried
+  double max_distance = 3.0;     // m: farthest push looked at
+  double margin = 0.1;           // m: lethal cells this near the footprint are the object's own (footprint_margin)
+  std::string validate() const;  // empty when valid, else the reason
+};
+
+/** The world as the planner prices it (SearchGrid's inputs), so that hypothetical grids can be built from it. */
+struct PlanningWorld
+{
+  CostGrid costs;
+  SearchGridParams params;
+  std::vector<MovableObject> movable;
+  std::vector<MovableObject> blocked;
+  std::vector<MovableObject> heavy;
+  /**
+   * The search grid with movable object id moved to footprint: its own place free (a zone with no push cost, so
+   * that the lethal cells of its points are passable), footprint blocked like an object found too heavy.
+   */
+  SearchGrid withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint) const;
+  const MovableObject* find(uint32_t id) const;
+};
+
+struct PushOutcome
+{
+  double room = 0.0;        // m the object can be pushed along the direction before it runs into an obstacle or
+                            // another tracked object (at most max_distance, in steps)
+  double clears_at = -1.0;  // m: the shortest push tried (step, 2 step, ... up to room) after which the robot has a
+                            // path to the goal with the object blocked there; negative when none does
+  int plans = 0;            // A* searches it took
+  bool clears() const
+  {
+    return clears_at >= 0.0;
+  }
+};
+
+/**
+ * Where pushing object id along direction (unit) leaves the way from start to goal (map frame, m). The object's place
+ * is free in every grid tried (it has been pushed away), its pushed place blocked with the robot-radius dilation,
+ * every other object as the planner prices it. planner is used for the searches (its cached search is dropped).
+ */
+PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& direction,
+                        const Eigen::Vector2d& start, const Eigen::Vector2d& goal, AStarPlanner* planner,
+                        const PushOutcomeParams& params = {});
+
+/** True when the robot has a path from start to goal with object id blocked where it stands (a way round it). */
+bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+               AStarPlanner* planner);
+
+}  // namespace swipebot_planner

@@ -1,0 +1,126 @@
+#include "swipebot_planner/push_outcome.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swipebot_planner/path_tools.h"
+
+namespace swipebot_planner
+{
+std::string PushOutcomeParams::validate() const
+{
+  if (!(step > 0.0))
+  {
+    return "push_outcome step must be > 0";
+  }
+  if (!(max_distance >= 0.0))
+  {
+    return "push_outcome max_distance must be >= 0";
+  }
+  if (!(margin >= 0.0))
+  {
+    return "push_outcome margin must be >= 0";
+  }
+  return "";
+}
+
+const MovableObject* PlanningWorld::find(uint32_t id) const
+{
+  const auto it = std::find_if(movable.begin(), movable.end(), [id](const MovableObject& o) { return o.id == id; });
+  return it == movable.end() ? nullptr : &*it;
+}
+
+SearchGrid PlanningWorld::withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint) const
+{
+  std::vector<MovableObject> others = movable;
+  for (MovableObject& o : others)
+  {
+    if (o.id == id)
+    {
+      o.push_cost = 0.0;  // gone from here: free to cross
+    }
+  }
+  std::vector<MovableObject> blocked_there = blocked;
+  MovableObject moved;
+  moved.id = id;
+  moved.footprint = footprint;
+  blocked_there.push_back(moved);
+  return buildSearchGrid(costs, others, blocked_there, params, heavy);
+}
+
+namespace
+{
+std::vector<Eigen::Vector2d> shifted(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& shift)
+{
+  std::vector<Eigen::Vector2d> out(footprint.size());
+  std::transform(footprint.begin(), footprint.end(), out.begin(),
+                 [&shift](const Eigen::Vector2d& v) { return Eigen::Vector2d(v + shift); });
+  return out;
+}
+
+bool reaches(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, AStarPlanner* planner)
+{
+  planner->invalidate();
+  return planner->plan(grid, start, goal).status == PlanStatus::kSuccess;
+}
+}  // namespace
+
+PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& direction,
+                        const Eigen::Vector2d& start, const Eigen::Vector2d& goal, AStarPlanner* planner,
+                        const PushOutcomeParams& params)
+{
+  PushOutcome outcome;
+  const MovableObject* object = world.find(id);
+  if (!object || object->footprint.empty() || !(params.step > 0.0))
+  {
+    return outcome;
+  }
+  // Room: how far it slides before it covers a lethal cell that is not its own, or meets another object it does not
+  // touch already (perceived hulls of neighbours overlap; those it already touches are the costmap's business).
+  SearchGrid raw;
+  raw.reset(world.costs);
+  raw.raw_cost = world.costs.cost;
+  std::vector<std::vector<Eigen::Vector2d>> others;
+  for (const auto* list : { &world.movable, &world.blocked, &world.heavy })
+  {
+    for (const MovableObject& o : *list)
+    {
+      if (o.id != id && !o.footprint.empty() && footprintGap(object->footprint, o.footprint) > 0.0)
+      {
+        others.push_back(o.footprint);
+      }
+    }
+  }
+  const int steps = static_cast<int>(std::floor(params.max_distance / params.step + 1e-9));
+  for (int k = 1; k <= steps; ++k)
+  {
+    const double distance = params.step * k;
+    if (!sweepClear(raw, object->footprint, direction, distance, params.margin) ||
+        sweepMeets(raw, object->footprint, direction, distance, others))
+    {
+      break;
+    }
+    outcome.room = distance;
+  }
+  // The shortest of those pushes after which a way past it is open.
+  for (int k = 1; params.step * k <= outcome.room + 1e-9; ++k)
+  {
+    const double distance = params.step * k;
+    ++outcome.plans;
+    if (reaches(world.withObjectAt(id, shifted(object->footprint, direction * distance)), start, goal, planner))
+    {
+      outcome.clears_at = distance;
+      break;
+    }
+  }
+  return outcome;
+}
+
+bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+               AStarPlanner* planner)
+{
+  const MovableObject* object = world.find(id);
+  return object && reaches(world.withObjectAt(id, object->footprint), start, goal, planner);
+}
+
+}  // namespace swipebot_planner

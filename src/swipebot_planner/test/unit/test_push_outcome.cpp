@@ -1,0 +1,98 @@
+// pushOutcome / wayAround: does a push open a way past the object, or run it into the only gap? (ROS-free)
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "swipebot_planner/push_outcome.h"
+#include "test_grids.h"
+
+using namespace swipebot_planner;
+using namespace swipebot_planner::test;
+
+namespace
+{
+const Eigen::Vector2d kRobot(0.6, 0.75), kGoal(6.5, 0.75), kAlong(1.0, 0.0);
+
+/** An 8 m corridor() narrowed to a 1 m lane (y 0.25..1.25) by an inner wall up to x = 3.5, open (2 m) beyond; with
+ *  pillar, a 0.2 x 0.55 m post beyond the lane's end (x 4.2..4.4, y 0.2..0.75) that the robot passes above but a
+ *  0.8 m box pushed along the lane runs into. The goal is beyond, at the lane's height. */
+PlanningWorld lane(bool pillar, const MovableObject& object)
+{
+  PlanningWorld world;
+  world.costs = corridor(8.0);
+  markLethal(&world.costs, box(100, 0.0, 1.25, 3.5, 2.3, 0.0), 0.25);
+  if (pillar)
+  {
+    markLethal(&world.costs, box(101, 4.2, 0.2, 4.4, 0.75, 0.0), 0.25);
+  }
+  markLethal(&world.costs, object, 0.25);  // the costmap shows a movable object's points as obstacles
+  world.movable = { object };
+  return world;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+TEST(PushOutcome, APushAlongTheLaneOpensTheWayOnceTheBoxIsInTheOpen)
+{
+  const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  const PlanningWorld world = lane(false, b);
+  AStarPlanner planner{ AStarParams() };
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner)) << "the box fills the lane";
+  const auto t0 = std::chrono::steady_clock::now();
+  const PushOutcome out = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);  // 3 m by default
+  std::printf("pushOutcome: %d plans in %.1f ms\n", out.plans, msSince(t0));
+  EXPECT_NEAR(out.room, 3.0, 1e-9) << "nothing ahead within 3 m";
+  ASSERT_TRUE(out.clears());
+  // The robot, out of the lane (x >= 3.75 clears the inner wall's inflation), turns up past the box once the box's
+  // rear (1.6 + s) is a robot diameter or so beyond: s of about 2.5.
+  EXPECT_GE(out.clears_at, 2.0);
+  EXPECT_LE(out.clears_at, 3.0);
+  EXPECT_EQ(out.plans, static_cast<int>(std::lround(out.clears_at / 0.25)));
+  PushOutcomeParams near;
+  near.max_distance = 2.0;
+  EXPECT_FALSE(pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner, near).clears()) << "2 m is not far enough";
+}
+
+TEST(PushOutcome, APushIntoThePillarAtTheLanesEndIsADeadEnd)
+{
+  const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  const PlanningWorld world = lane(true, b);
+  AStarPlanner planner{ AStarParams() };
+  const PushOutcome out = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);
+  // The box's front (2.4 + s) meets the pillar's lethal cells (x >= 4.2, less the 0.1 m margin) after about 1.7 m.
+  EXPECT_GE(out.room, 1.5);
+  EXPECT_LE(out.room, 1.75);
+  EXPECT_FALSE(out.clears()) << "the box is still in the lane wherever it stops";
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner));
+  // Without the box the robot passes above the pillar: the lane itself is no dead end.
+  PlanningWorld empty = world;
+  empty.movable.clear();
+  empty.costs = lane(true, box(1, 0.0, 0.0, 0.0, 0.0, 0.0)).costs;
+  planner.invalidate();
+  EXPECT_EQ(planner.plan(buildSearchGrid(empty.costs, {}, {}, empty.params), kRobot, kGoal).status,
+            PlanStatus::kSuccess);
+}
+
+TEST(PushOutcome, AnObjectInTheOpenHasAWayRoundAndABackwardPushHasNoRoom)
+{
+  const MovableObject b = box(1, 4.6, 0.35, 5.2, 1.15, 3.0);  // beyond the lane, below the way on
+  const PlanningWorld world = lane(false, b);
+  AStarPlanner planner{ AStarParams() };
+  EXPECT_TRUE(wayAround(world, 1, kRobot, kGoal, &planner));
+  const MovableObject in_lane = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  const PushOutcome back = pushOutcome(lane(false, in_lane), 1, Eigen::Vector2d(0.0, 1.0), kRobot, kGoal, &planner);
+  EXPECT_NEAR(back.room, 0.0, 1e-9) << "the inner wall is right above the box";
+  EXPECT_FALSE(back.clears());
+  EXPECT_EQ(back.plans, 0);
+  EXPECT_FALSE(pushOutcome(world, 7, kAlong, kRobot, kGoal, &planner).clears()) << "no such object";
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
