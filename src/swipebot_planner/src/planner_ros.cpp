@@ -991,13 +991,22 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
           (centroid - opens->second.from).dot(opens->second.direction) >= opens->second.distance)
       {
         // As far as the look-ahead found the way past it open: go round it rather than drive it on along the plan
-        // (into the next gap). Released again when that way turns out closed.
-        ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
-                 opens->second.distance);
-        way_opens_.erase(opens);
-        set_aside_.insert(o->id);
-        grid_dirty_ = true;
-        force_replan_ = true;
+        // (into the next gap) -- if the costmap as it is now agrees (what the robot sees on the way changes it, and
+        // the pushed object's old cells clear late); else look again one step on.
+        const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+        if (wayAround(world_, o->id, robot, goal, &outcome_planner_))
+        {
+          ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
+                   (centroid - opens->second.from).dot(opens->second.direction));
+          way_opens_.erase(opens);
+          set_aside_.insert(o->id);
+          grid_dirty_ = true;
+          force_replan_ = true;
+        }
+        else
+        {
+          opens->second.distance += config_.node.push_outcome_step;
+        }
       }
       else if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
       {

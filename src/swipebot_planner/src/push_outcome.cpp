@@ -30,7 +30,32 @@ const MovableObject* PlanningWorld::find(uint32_t id) const
   return it == movable.end() ? nullptr : &*it;
 }
 
-SearchGrid PlanningWorld::withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint) const
+std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance)
+{
+  if (footprint.empty() || !(distance > 0.0))
+  {
+    return footprint;
+  }
+  Eigen::Vector2d centre(0.0, 0.0);
+  for (const Eigen::Vector2d& v : footprint)
+  {
+    centre += v;
+  }
+  centre /= static_cast<double>(footprint.size());
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(footprint.size());
+  for (const Eigen::Vector2d& v : footprint)
+  {
+    const Eigen::Vector2d d = v - centre;
+    const double n = d.norm();
+    // A rectangle's corner moves sqrt(2) * distance along its diagonal for its faces to move distance; a single point
+    // stays (buildSearchGrid dilates it by the robot radius anyway).
+    out.push_back(n > 1e-9 ? Eigen::Vector2d(v + d / n * distance * std::sqrt(2.0)) : v);
+  }
+  return out;
+}
+
+SearchGrid PlanningWorld::withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint, double grow) const
 {
   std::vector<MovableObject> others = movable;
   for (MovableObject& o : others)
@@ -43,9 +68,28 @@ SearchGrid PlanningWorld::withObjectAt(uint32_t id, const std::vector<Eigen::Vec
   std::vector<MovableObject> blocked_there = blocked;
   MovableObject moved;
   moved.id = id;
-  moved.footprint = footprint;
+  moved.footprint = grownFootprint(footprint, grow);
   blocked_there.push_back(moved);
   return buildSearchGrid(costs, others, blocked_there, params, heavy);
+}
+
+SearchGrid PlanningWorld::withObjectBlocked(uint32_t id, double grow) const
+{
+  std::vector<MovableObject> others, blocked_here = blocked;
+  for (const MovableObject& o : movable)
+  {
+    if (o.id == id)
+    {
+      MovableObject grown = o;
+      grown.footprint = grownFootprint(o.footprint, grow);
+      blocked_here.push_back(grown);
+    }
+    else
+    {
+      others.push_back(o);
+    }
+  }
+  return buildSearchGrid(costs, others, blocked_here, params, heavy);
 }
 
 namespace
@@ -107,7 +151,8 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
   {
     const double distance = params.step * k;
     ++outcome.plans;
-    if (reaches(world.withObjectAt(id, shifted(object->footprint, direction * distance)), start, goal, planner))
+    if (reaches(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start, goal,
+                planner))
     {
       outcome.clears_at = distance;
       break;
@@ -117,10 +162,9 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
 }
 
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner)
+               AStarPlanner* planner, double clearance)
 {
-  const MovableObject* object = world.find(id);
-  return object && reaches(world.withObjectAt(id, object->footprint), start, goal, planner);
+  return world.find(id) && reaches(world.withObjectBlocked(id, clearance), start, goal, planner);
 }
 
 }  // namespace swipebot_planner

@@ -20,6 +20,8 @@ struct PushOutcomeParams
   double step = 0.25;            // m between the pushed places tried
   double max_distance = 3.0;     // m: farthest push looked at
   double margin = 0.1;           // m: lethal cells this near the footprint are the object's own (footprint_margin)
+  double clearance = 0.1;        // m: the object is blocked grown by this, so that a way past it has room to spare (a
+                                 //   one-cell gap closes at the next costmap update)
   std::string validate() const;  // empty when valid, else the reason
 };
 
@@ -35,7 +37,10 @@ struct PlanningWorld
    * The search grid with movable object id moved to footprint: its own place free (a zone with no push cost, so
    * that the lethal cells of its points are passable), footprint blocked like an object found too heavy.
    */
-  SearchGrid withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint) const;
+  SearchGrid withObjectAt(uint32_t id, const std::vector<Eigen::Vector2d>& footprint, double grow = 0.0) const;
+  /** The search grid with object id blocked where it stands (not a zone; grown by grow m): as the planner sees it
+   *  set aside. */
+  SearchGrid withObjectBlocked(uint32_t id, double grow = 0.0) const;
   const MovableObject* find(uint32_t id) const;
 };
 
@@ -61,8 +66,13 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
                         const Eigen::Vector2d& start, const Eigen::Vector2d& goal, AStarPlanner* planner,
                         const PushOutcomeParams& params = {});
 
-/** True when the robot has a path from start to goal with object id blocked where it stands (a way round it). */
+/** True when the robot has a path from start to goal with object id blocked where it stands (withObjectBlocked: a
+ *  way round it as the planner sees it once it is set aside). */
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner);
+               AStarPlanner* planner, double clearance = 0.1);
+
+/** A convex footprint grown by distance (m): each vertex moved out from the centroid so that the faces of a
+ *  rectangle move out by distance. */
+std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance);
 
 }  // namespace swipebot_planner
