@@ -765,7 +765,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
-  if (wayAround(world_, id, robot, goal, &outcome_planner_))
+  if (wayAround(world_, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance))
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
     set_aside_.insert(id);
@@ -992,9 +992,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       {
         // As far as the look-ahead found the way past it open: go round it rather than drive it on along the plan
         // (into the next gap) -- if the costmap as it is now agrees (what the robot sees on the way changes it, and
-        // the pushed object's old cells clear late); else look again one step on.
+        // the pushed object's old cells clear late) and that way pushes nothing else; else look again one step on.
         const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-        if (wayAround(world_, o->id, robot, goal, &outcome_planner_))
+        if (wayAround(world_, o->id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
         {
           ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
                    (centroid - opens->second.from).dot(opens->second.direction));

@@ -162,9 +162,19 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
 }
 
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner, double clearance)
+               AStarPlanner* planner, double clearance, bool without_pushing)
 {
-  return world.find(id) && reaches(world.withObjectBlocked(id, clearance), start, goal, planner);
+  if (!world.find(id))
+  {
+    return false;
+  }
+  if (!without_pushing)
+  {
+    return reaches(world.withObjectBlocked(id, clearance), start, goal, planner);
+  }
+  PlanningWorld blocked_all = world;
+  blocked_all.params.allow_push = false;  // every other movable object blocked too
+  return reaches(blocked_all.withObjectBlocked(id, clearance), start, goal, planner);
 }
 
 }  // namespace swipebot_planner

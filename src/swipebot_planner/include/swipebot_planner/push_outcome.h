@@ -67,9 +67,9 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
                         const PushOutcomeParams& params = {});
 
 /** True when the robot has a path from start to goal with object id blocked where it stands (withObjectBlocked: a
- *  way round it as the planner sees it once it is set aside). */
+ *  way round it as the planner sees it once it is set aside); without_pushing: one that pushes no other object. */
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner, double clearance = 0.1);
+               AStarPlanner* planner, double clearance = 0.1, bool without_pushing = false);
 
 /** A convex footprint grown by distance (m): each vertex moved out from the centroid so that the faces of a
  *  rectangle move out by distance. */
