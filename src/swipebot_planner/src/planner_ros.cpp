@@ -992,7 +992,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       {
         // As far as the look-ahead found the way past it open: go round it rather than drive it on along the plan
         // (into the next gap) -- if the costmap as it is now agrees (what the robot sees on the way changes it, and
-        // the pushed object's old cells clear late) and that way pushes nothing else; else look again one step on.
+        // the pushed object's old cells clear late) and the plan round it pushes nothing else (random:57 went on to
+        // push another object into a jam); else look again one step on.
         const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
         if (wayAround(world_, o->id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
         {

@@ -32,25 +32,31 @@ const MovableObject* PlanningWorld::find(uint32_t id) const
 
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance)
 {
-  if (footprint.empty() || !(distance > 0.0))
+  const size_t n = footprint.size();
+  if (n < 3 || !(distance > 0.0))
   {
-    return footprint;
+    return footprint;  // a point or segment stays (buildSearchGrid dilates it by the robot radius anyway)
   }
-  Eigen::Vector2d centre(0.0, 0.0);
-  for (const Eigen::Vector2d& v : footprint)
+  double area2 = 0.0;  // twice the signed area: > 0 counter-clockwise
+  for (size_t i = 0, j = n - 1; i < n; j = i++)
   {
-    centre += v;
+    area2 += footprint[j].x() * footprint[i].y() - footprint[i].x() * footprint[j].y();
   }
-  centre /= static_cast<double>(footprint.size());
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(footprint.size());
-  for (const Eigen::Vector2d& v : footprint)
+  const double side = area2 >= 0.0 ? 1.0 : -1.0;
+  const auto outward = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
   {
-    const Eigen::Vector2d d = v - centre;
-    const double n = d.norm();
-    // A rectangle's corner moves sqrt(2) * distance along its diagonal for its faces to move distance; a single point
-    // stays (buildSearchGrid dilates it by the robot radius anyway).
-    out.push_back(n > 1e-9 ? Eigen::Vector2d(v + d / n * distance * std::sqrt(2.0)) : v);
+    const Eigen::Vector2d e = b - a;
+    const double len = e.norm();
+    return len > 1e-12 ? Eigen::Vector2d(side * e.y() / len, -side * e.x() / len) : Eigen::Vector2d(0.0, 0.0);
+  };
+  std::vector<Eigen::Vector2d> out(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    // Each face moves out by distance: the vertex along the bisector of its two faces' normals.
+    const Eigen::Vector2d n1 = outward(footprint[(i + n - 1) % n], footprint[i]);
+    const Eigen::Vector2d n2 = outward(footprint[i], footprint[(i + 1) % n]);
+    const double c = 1.0 + n1.dot(n2);
+    out[i] = c > 1e-6 ? Eigen::Vector2d(footprint[i] + distance * (n1 + n2) / c) : footprint[i];
   }
   return out;
 }
@@ -172,9 +178,11 @@ bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& s
   {
     return reaches(world.withObjectBlocked(id, clearance), start, goal, planner);
   }
-  PlanningWorld blocked_all = world;
-  blocked_all.params.allow_push = false;  // every other movable object blocked too
-  return reaches(blocked_all.withObjectBlocked(id, clearance), start, goal, planner);
+  // The way the planner would then take: its cheapest plan, which must enter no other object's zone (a detour that
+  // exists but costs more than pushing another object is not the way it takes).
+  planner->invalidate();
+  const PlanResult result = planner->plan(world.withObjectBlocked(id, clearance), start, goal);
+  return result.status == PlanStatus::kSuccess && result.objects.empty();
 }
 
 }  // namespace swipebot_planner

@@ -67,12 +67,13 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
                         const PushOutcomeParams& params = {});
 
 /** True when the robot has a path from start to goal with object id blocked where it stands (withObjectBlocked: a
- *  way round it as the planner sees it once it is set aside); without_pushing: one that pushes no other object. */
+ *  way round it as the planner sees it once it is set aside); without_pushing: the cheapest such path pushes no
+ *  other object (enters no zone). */
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                AStarPlanner* planner, double clearance = 0.1, bool without_pushing = false);
 
-/** A convex footprint grown by distance (m): each vertex moved out from the centroid so that the faces of a
- *  rectangle move out by distance. */
+/** A convex footprint grown by distance (m): every face moved out by distance (a polygon offset with mitred corners);
+ *  fewer than three points stay as they are. */
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance);
 
 }  // namespace swipebot_planner

@@ -1,6 +1,7 @@
 // pushOutcome / wayAround: does a push open a way past the object, or run it into the only gap? (ROS-free)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "swipebot_planner/push_outcome.h"
@@ -89,6 +90,43 @@ TEST(PushOutcome, AnObjectInTheOpenHasAWayRoundAndABackwardPushHasNoRoom)
   EXPECT_FALSE(back.clears());
   EXPECT_EQ(back.plans, 0);
   EXPECT_FALSE(pushOutcome(world, 7, kAlong, kRobot, kGoal, &planner).clears()) << "no such object";
+}
+
+TEST(PushOutcome, AWayRoundThroughAnotherObjectIsNoWayWithoutPushing)
+{
+  // The box beyond the lane, and a second box above it that fills the way over it wall to box.
+  const MovableObject b = box(1, 4.6, 0.35, 5.2, 1.15, 3.0);
+  const MovableObject above = box(2, 4.6, 1.3, 5.2, 2.2, 3.0);
+  PlanningWorld world = lane(false, b);
+  markLethal(&world.costs, above, 0.25);
+  world.movable.push_back(above);
+  AStarPlanner planner{ AStarParams() };
+  EXPECT_TRUE(wayAround(world, 1, kRobot, kGoal, &planner)) << "pushing the second box is a way";
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner, 0.1, true));
+  // A second box lower down, the way over it 0.9 m wide: the cheapest way round pushes nothing.
+  PlanningWorld open = lane(false, b);
+  const MovableObject low = box(2, 4.6, 1.3, 5.2, 1.4, 3.0);
+  markLethal(&open.costs, low, 0.25);
+  open.movable.push_back(low);
+  EXPECT_TRUE(wayAround(open, 1, kRobot, kGoal, &planner, 0.1, true));
+  world.movable.pop_back();
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner)) << "the second box not movable: no way at all";
+}
+
+TEST(PushOutcome, AGrownFootprintMovesARectanglesFacesOut)
+{
+  const std::vector<Eigen::Vector2d> grown = grownFootprint(box(1, 0.0, 0.0, 1.0, 0.5, 0.0).footprint, 0.1);
+  ASSERT_EQ(grown.size(), 4u);
+  EXPECT_NEAR(distanceToPolygon(Eigen::Vector2d(0.5, -0.1), grown), 0.0, 1e-6) << "the bottom face moved 0.1 m down";
+  EXPECT_GT(distanceToPolygon(Eigen::Vector2d(0.5, -0.12), grown), 0.0);
+  EXPECT_NEAR(distanceToPolygon(Eigen::Vector2d(-0.1, 0.25), grown), 0.0, 1e-6) << "the left face 0.1 m left";
+  EXPECT_GT(distanceToPolygon(Eigen::Vector2d(-0.12, 0.25), grown), 0.0);
+  EXPECT_NEAR(distanceToPolygon(Eigen::Vector2d(1.1, 0.6), grown), 0.0, 1e-6) << "the corner mitred";
+  std::vector<Eigen::Vector2d> clockwise = box(1, 0.0, 0.0, 1.0, 0.5, 0.0).footprint;
+  std::reverse(clockwise.begin(), clockwise.end());
+  EXPECT_NEAR(distanceToPolygon(Eigen::Vector2d(0.5, -0.1), grownFootprint(clockwise, 0.1)), 0.0, 1e-6)
+      << "either winding";
+  EXPECT_EQ(grownFootprint({ Eigen::Vector2d(1.0, 2.0) }, 0.1).front(), Eigen::Vector2d(1.0, 2.0)) << "a point stays";
 }
 
 int main(int argc, char** argv)
