@@ -765,7 +765,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
-  if (wayAround(world_, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance))
+  if (wayAround(world_, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
     set_aside_.insert(id);
