@@ -59,9 +59,10 @@ push_goal_clearance: 0.3        # m: a push whose object, swept push_sweep_dista
 push_outcome_distance: 3.0      # m: before a new push the object is swept this far along it, in steps of
 push_outcome_step: 0.25         #   m: at each step (up to where it would run into an obstacle or another object) it
                                 #   is blocked there and A* asked for a way past it to the goal. When no step opens one,
-                                #   the other faces within 90 degrees are tried; when none does and the robot has a way
-                                #   round the object, it is set aside (planned round, not pushed); with no way round it
-                                #   is pushed as planned (0 = off)
+                                #   the other faces within 90 degrees are tried; when none does and the planner's cheapest
+                                #   way round the object pushes nothing else, it is set aside (planned round, not
+                                #   pushed), else pushed as planned. Pushed as far as its way opens, it is set aside too
+                                #   (if the costmap then agrees) (0 = off)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

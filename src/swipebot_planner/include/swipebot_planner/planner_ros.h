@@ -140,9 +140,10 @@ private:
    * A new push of object id along *direction, with the robot at robot: does some push of up to push_outcome_distance
    * open a way past it to the goal (pushOutcome)? If not, the other faces within 90 degrees of the crossing are looked
    * at; the first that does replaces *direction (the first way is avoided), and how far it must go is kept
-   * (way_opens_: pushed that far, the object is set aside and the robot goes round it). When none does and the robot
-   * has a way round the object, it is set aside (set_aside_: blocked for the planner, so that the replan goes round it)
-   * and the result is false; with no way round either it is pushed as planned and not looked at again for this goal.
+   * (way_opens_: pushed that far, the object is set aside and the robot goes round it). When none does and the
+   * planner's cheapest way round the object pushes nothing else, it is set aside (set_aside_: blocked for the planner,
+   * so that the replan goes round it) and the result is false; otherwise it is pushed as planned and not looked at
+   * again for this goal.
    */
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
