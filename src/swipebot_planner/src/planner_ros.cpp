@@ -756,8 +756,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     Eigen::Vector2d next;
     if (!pushDirection(grid_, path_, id, footprint, n.push_snap_angle, &next, n.push_sweep_distance,
                        config_.grid.footprint_margin, excluded) ||
-        std::any_of(excluded.begin(), excluded.end(),
-                    [&next](const Eigen::Vector2d& e) { return next.dot(e) > kCos45; }))
+        nearJammed(next, excluded))
     {
       break;
     }

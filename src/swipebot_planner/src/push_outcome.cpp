@@ -108,10 +108,12 @@ std::vector<Eigen::Vector2d> shifted(const std::vector<Eigen::Vector2d>& footpri
   return out;
 }
 
-bool reaches(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, AStarPlanner* planner)
+/** A search from scratch (the planner's cached one belongs to another grid). */
+PlanResult freshPlan(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                     AStarPlanner* planner)
 {
   planner->invalidate();
-  return planner->plan(grid, start, goal).status == PlanStatus::kSuccess;
+  return planner->plan(grid, start, goal);
 }
 }  // namespace
 
@@ -157,8 +159,9 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
   {
     const double distance = params.step * k;
     ++outcome.plans;
-    if (reaches(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start, goal,
-                planner))
+    if (freshPlan(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start,
+                  goal, planner)
+            .status == PlanStatus::kSuccess)
     {
       outcome.clears_at = distance;
       break;
@@ -174,15 +177,10 @@ bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& s
   {
     return false;
   }
-  if (!without_pushing)
-  {
-    return reaches(world.withObjectBlocked(id, clearance), start, goal, planner);
-  }
-  // The way the planner would then take: its cheapest plan, which must enter no other object's zone (a detour that
-  // exists but costs more than pushing another object is not the way it takes).
-  planner->invalidate();
-  const PlanResult result = planner->plan(world.withObjectBlocked(id, clearance), start, goal);
-  return result.status == PlanStatus::kSuccess && result.objects.empty();
+  // without_pushing: the way the planner would then take is its cheapest plan, which must enter no other object's
+  // zone (a detour that exists but costs more than pushing another object is not the way it takes).
+  const PlanResult result = freshPlan(world.withObjectBlocked(id, clearance), start, goal, planner);
+  return result.status == PlanStatus::kSuccess && (!without_pushing || result.objects.empty());
 }
 
 }  // namespace swipebot_planner
