@@ -18,6 +18,9 @@ failure_patience: 1.0           # s a plan may keep failing (costmap catching up
                                 #   failure's text ("goal in an obstacle", "no path", ...); "goal off the map" aborts at once
 collision_check_distance: 0.6   # m of path ahead checked for lethal/unknown cells (the pushed object excepted)
 shortcut_max_segment: 2.0       # m, longest straight segment of the cost-safe shortcutting (0 = unbounded)
+plan_hysteresis: 0.1            # a replan keeps the route being followed while it is open and a fresh plan does not cost
+                                #   this fraction less than what is left of it: two routes of nearly the same cost (round
+                                #   an object or through it) do not swap with every costmap update (0 = always fresh)
 align_push: true                # approach the object to push from behind (pre-push pose, A*), then push straight
                                 #   through its centroid along the direction the plan crosses it (snapped to a face)
 push_run_up: 0.5                # m of straight run-up on the push line before the object's zone (pre-push pose)

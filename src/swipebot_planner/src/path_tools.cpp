@@ -112,6 +112,43 @@ double pathCost(const SearchGrid& grid, const Path& path)
   return cost;
 }
 
+Path remainingPath(const Path& path, const Eigen::Vector2d& p)
+{
+  if (path.size() < 2)
+  {
+    return path.empty() ? Path() : Path{ p, path.front() };
+  }
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < path.size(); ++i)
+  {
+    const Eigen::Vector2d ab = path[i + 1] - path[i];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - path[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (p - (path[i] + t * ab)).squaredNorm();
+    if (d < best)
+    {
+      best = d;
+      nearest = i;
+    }
+  }
+  Path rest{ p };
+  rest.insert(rest.end(), path.begin() + static_cast<std::ptrdiff_t>(nearest + 1), path.end());
+  return rest;
+}
+
+Path keepRoute(const SearchGrid& grid, const Path& route, const Path& fresh, const Eigen::Vector2d& p,
+               double hysteresis)
+{
+  if (route.empty() || !(hysteresis > 0.0))
+  {
+    return fresh;
+  }
+  Path rest = remainingPath(route, p);
+  const double kept = pathCost(grid, rest);
+  return std::isfinite(kept) && kept <= pathCost(grid, fresh) * (1.0 + hysteresis) ? rest : fresh;
+}
+
 Path shortcutPath(const SearchGrid& grid, const Path& path, double max_segment)
 {
   if (path.size() < 3)

@@ -35,9 +35,9 @@ std::string NodeParams::validate() const
   {
     return "goal_timeout and failure_patience must be >= 0";
   }
-  if (!(collision_check_distance >= 0.0) || !(shortcut_max_segment >= 0.0))
+  if (!(collision_check_distance >= 0.0) || !(shortcut_max_segment >= 0.0) || !(plan_hysteresis >= 0.0))
   {
-    return "collision_check_distance and shortcut_max_segment must be >= 0";
+    return "collision_check_distance, shortcut_max_segment and plan_hysteresis must be >= 0";
   }
   if (!(push_run_up >= 0.0) || !(push_lateral_tolerance > 0.0) || !(push_snap_angle >= 0.0) ||
       !(push_sweep_distance >= 0.0) || !(push_wall_clearance >= 0.0))
@@ -97,6 +97,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("failure_patience", n.failure_patience);
   get("collision_check_distance", n.collision_check_distance);
   get("shortcut_max_segment", n.shortcut_max_segment);
+  get("plan_hysteresis", n.plan_hysteresis);
   get("align_push", n.align_push);
   get("push_run_up", n.push_run_up);
   get("push_lateral_tolerance", n.push_lateral_tolerance);
@@ -537,12 +538,16 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   last_plan_time_ = now;
   force_replan_ = false;
   const Eigen::Vector2d start(pose.x, pose.y), goal(goal_.pose.position.x, goal_.pose.position.y);
-  last_status_ = planPath(&planner_, start, goal, &path_);
+  Path fresh;
+  last_status_ = planPath(&planner_, start, goal, &fresh);
   if (last_status_ != PlanStatus::kSuccess)
   {
+    route_.clear();
     return false;
   }
   failing_since_ = ros::Time();
+  route_ = chooseRoute(start, std::move(fresh));
+  path_ = route_;
   if (config_.node.align_push)
   {
     const size_t set_aside = set_aside_.size();
@@ -556,6 +561,15 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   pursuit_.setPath(path_);
   plan_pub_.publish(toMsg(path_, config_.node.global_frame, now));
   return true;
+}
+
+Path PlannerRos::chooseRoute(const Eigen::Vector2d& start, Path fresh) const
+{
+  // Two routes of nearly the same cost (round an object, or through it) swap places with the costmap's noise and
+  // with the robot's every move near the object: turned one way and then the other, it follows neither (random:53
+  // turned on the spot for 20 s). The route being followed stays while it is open and not clearly dearer. A path
+  // cleared for a fresh start (new goal, jam, back-off) takes the fresh plan.
+  return path_.empty() ? fresh : keepRoute(grid_, route_, fresh, start, config_.node.plan_hysteresis);
 }
 
 double PlannerRos::latchedFor(uint32_t id, const ros::Time& now) const

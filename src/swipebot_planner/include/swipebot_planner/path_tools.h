@@ -28,6 +28,20 @@ Path cellsToPath(const SearchGrid& grid, const std::vector<Cell>& cells);
 double pathCost(const SearchGrid& grid, const Path& path);
 
 /**
+ * What is left of path for a robot at p: p, then the waypoints after the segment of path nearest to p (path's only
+ * point after p when it has one). Empty when path is empty.
+ */
+Path remainingPath(const Path& path, const Eigen::Vector2d& p);
+
+/**
+ * Route hysteresis: what is left of route for a robot at p (remainingPath) while it is open (finite pathCost) and
+ * costs no more than (1 + hysteresis) times fresh; otherwise fresh. Two routes of nearly the same cost then do not
+ * swap with every small change of the costs. fresh when route is empty or hysteresis is 0.
+ */
+Path keepRoute(const SearchGrid& grid, const Path& route, const Path& fresh, const Eigen::Vector2d& p,
+               double hysteresis);
+
+/**
  * Greedy shortcutting: from each kept waypoint, the farthest later waypoint reachable by a straight
  * segment whose cost (pathCost) is no higher than the sub-path it replaces. Never raises pathCost, never
  * crosses a blocked cell. max_segment (m) bounds a shortcut's length (0 = unbounded).

@@ -47,6 +47,8 @@ struct NodeParams
   double failure_patience = 1.0;          // s a plan may keep failing (costmap catching up) before the goal aborts
   double collision_check_distance = 0.6;  // m of path ahead checked for lethal cells
   double shortcut_max_segment = 2.0;      // m, longest straight segment of path post-processing
+  double plan_hysteresis = 0.1;           // a replan keeps the route still open unless a fresh one costs this fraction
+                                          //   less than what is left of it (0 = always the fresh one)
   bool align_push = true;                 // approach a pushed object from behind, push through its centroid
   double push_run_up = 0.5;               // m of straight run-up on the push line before the object's zone
   double push_lateral_tolerance = 0.1;    // m off the push line still counted as lined up
@@ -114,6 +116,8 @@ private:
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
   /** Seconds since the push direction of object id was latched (latched_since_); -1 when none is. */
+  /** The fresh plan, or what is left of route_ from start while it is open and within plan_hysteresis of it. */
+  Path chooseRoute(const Eigen::Vector2d& start, Path fresh) const;
   double latchedFor(uint32_t id, const ros::Time& now) const;
   /** Footprints of the tracked objects other than id (pushDirection, pushBlocked, pushRoom). */
   std::vector<std::vector<Eigen::Vector2d>> otherFootprints(uint32_t id) const;
@@ -211,7 +215,8 @@ private:
   geometry_msgs::PoseStamped goal_;
   ros::Time goal_start_, last_plan_time_, last_control_, last_state_pub_, last_markers_;
   ros::Time failing_since_;  // first of the current run of failed plans, zero while plans succeed
-  Path path_;
+  Path path_;   // what the pursuit follows: route_ from the robot, lined up behind the next push (alignPush)
+  Path route_;  // the planner's route to the goal, kept across replans while a fresh one is not clearly cheaper
   bool force_replan_ = false;
   PlanStatus last_status_ = PlanStatus::kSuccess;
   std::string last_failure_;

@@ -291,6 +291,57 @@ TEST(PathTools, ShortcuttingNeverRaisesCostNorCrossesBlockedCells)
   EXPECT_GT(checked, 10);
 }
 
+TEST(PathTools, RemainingPathStartsAtTheRobotAfterTheNearestSegment)
+{
+  const Path path{ { 0.0, 0.0 }, { 2.0, 0.0 }, { 2.0, 2.0 }, { 4.0, 2.0 } };
+  EXPECT_TRUE(remainingPath(Path(), { 1.0, 1.0 }).empty());
+  const Path one = remainingPath(Path{ { 3.0, 3.0 } }, { 1.0, 1.0 });
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_EQ(one.back(), Eigen::Vector2d(3.0, 3.0));
+  const Path mid = remainingPath(path, { 1.0, 0.1 });  // beside the first segment
+  ASSERT_EQ(mid.size(), 4u);
+  EXPECT_EQ(mid.front(), Eigen::Vector2d(1.0, 0.1));
+  EXPECT_EQ(mid[1], Eigen::Vector2d(2.0, 0.0));
+  const Path late = remainingPath(path, { 2.1, 1.5 });  // beside the second
+  ASSERT_EQ(late.size(), 3u);
+  EXPECT_EQ(late[1], Eigen::Vector2d(2.0, 2.0));
+  const Path past = remainingPath(path, { 5.0, 2.0 });  // beyond the end: only the goal is left
+  ASSERT_EQ(past.size(), 2u);
+  EXPECT_EQ(past.back(), Eigen::Vector2d(4.0, 2.0));
+}
+
+TEST(PathTools, KeepRouteHoldsANearlyAsCheapRouteUntilItClosesOrIsClearlyDearer)
+{
+  // A post in the middle of the corridor: round it above or below, the same cost but for a cheap cell row.
+  CostGrid costs = corridor(6.0);
+  markLethal(&costs, box(9, 2.8, 1.1, 3.2, 1.4, 0.0), 0.25);
+  SearchGrid grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  const Eigen::Vector2d robot(1.0, 1.25), goal(5.0, 1.25);
+  const Path above{ robot, { 3.0, 1.95 }, goal }, below{ robot, { 3.0, 0.55 }, goal };
+  ASSERT_TRUE(std::isfinite(pathCost(grid, above)));
+  ASSERT_NEAR(pathCost(grid, above), pathCost(grid, below), 1e-6);
+  const Eigen::Vector2d moved(1.2, 1.3);  // on the way above
+  // Within the hysteresis: the route above stays, from the robot on.
+  Path kept = keepRoute(grid, above, below, moved, 0.05);
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept.front(), moved);
+  EXPECT_EQ(kept[1], Eigen::Vector2d(3.0, 1.95));
+  // Without hysteresis, or without a route, the fresh plan.
+  EXPECT_EQ(keepRoute(grid, above, below, moved, 0.0), below);
+  EXPECT_EQ(keepRoute(grid, Path(), below, moved, 0.05), below);
+  // The way above closes: the fresh plan.
+  CostGrid closed = costs;
+  markLethal(&closed, box(10, 2.9, 1.7, 3.1, 2.3, 0.0), 0.0);
+  const SearchGrid shut = buildSearchGrid(closed, {}, {}, SearchGridParams());
+  EXPECT_FALSE(std::isfinite(pathCost(shut, remainingPath(above, moved))));
+  EXPECT_EQ(keepRoute(shut, above, below, moved, 0.05), below);
+  // A fresh plan clearly cheaper than what is left of the route (straight through where the post was): taken.
+  const SearchGrid open = buildSearchGrid(corridor(6.0), {}, {}, SearchGridParams());
+  const Path straight{ moved, goal };
+  EXPECT_LT(pathCost(open, straight) * 1.05, pathCost(open, remainingPath(above, moved)));
+  EXPECT_EQ(keepRoute(open, above, straight, moved, 0.05), straight);
+}
+
 TEST(SearchGrid, ZonesOverrideInflationButKeepWalls)
 {
   CostGrid costs = corridor();
