@@ -50,7 +50,8 @@ push_heavy_retries: 1           # a stall proves an object too heavy only the wa
                                 #   path left with it lethal (or lies in an obstacle: its lethal zone beside the goal),
                                 #   the verdict is withdrawn (the costmap hears STATE_MOVABLE) and it is pushed again
                                 #   another way, this many times per object and goal (0 = never)
-push_fragile_clearance: 0.15    # m: a pushed object is never driven nearer than this to a fragile object's footprint:
+push_fragile_clearance: 0.15    # m: a pushed object is never driven nearer than this to a fragile object's footprint,
+                                #   nor to another object's that stands nearer than this to a fragile one:
 push_fragile_lookahead: 0.2     #   m: while pushing, the object's footprint moved this far on in the robot's heading is
                                 #   checked; nearer than the clearance (and nearer than now) stops the push at once and
                                 #   backs off, and that way is avoided from now on; stopped that way again (no other face

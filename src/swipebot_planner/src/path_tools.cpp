@@ -391,6 +391,21 @@ double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eig
   return gap;
 }
 
+std::vector<size_t> besideFragile(const std::vector<std::vector<Eigen::Vector2d>>& others,
+                                  const std::vector<std::vector<Eigen::Vector2d>>& fragile, double clearance)
+{
+  std::vector<size_t> beside;
+  for (size_t i = 0; i < others.size(); ++i)
+  {
+    if (std::any_of(fragile.begin(), fragile.end(),
+                    [&](const std::vector<Eigen::Vector2d>& f) { return footprintGap(others[i], f) < clearance; }))
+    {
+      beside.push_back(i);
+    }
+  }
+  return beside;
+}
+
 int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double distance,
                     const std::vector<std::vector<Eigen::Vector2d>>& others, double clearance)
 {

@@ -608,17 +608,36 @@ std::string PlannerRos::fragileAhead(const swipebot_msgs::SemanticObject& object
       ids.push_back(o.id);
     }
   }
+  // An object standing within the clearance of a fragile one is driven into it when the pushed object runs into it
+  // (random:121: a trolley pushed 1.5 m into a trash can 0.13 m from a vase moved the vase 0.17 m): it is kept away
+  // from like the fragile object itself.
+  const size_t fragile_count = fragile.size();
+  std::vector<std::vector<Eigen::Vector2d>> others;
+  std::vector<uint32_t> other_ids;
+  for (const auto& o : objects_)
+  {
+    if (o.id != object.id && o.state != swipebot_msgs::SemanticObject::STATE_FRAGILE)
+    {
+      others.push_back(fromMsg(o).footprint);
+      other_ids.push_back(o.id);
+    }
+  }
+  for (const size_t i : besideFragile(others, fragile, n.push_fragile_clearance))
+  {
+    fragile.push_back(others[i]);
+    ids.push_back(other_ids[i]);
+  }
   const std::vector<Eigen::Vector2d> footprint = fromMsg(object).footprint;
   const int hit = sweepApproaches(footprint, heading, n.push_fragile_lookahead, fragile, n.push_fragile_clearance);
   if (hit < 0)
   {
     return "";
   }
-  char text[160];
-  std::snprintf(text, sizeof(text),
-                "object %u pushed (%.2f, %.2f) would come within %.2f m of fragile object %u (%.2f m away)", object.id,
-                heading.x(), heading.y(), n.push_fragile_clearance, ids[static_cast<size_t>(hit)],
-                footprintGap(footprint, fragile[static_cast<size_t>(hit)]));
+  char text[192];
+  std::snprintf(text, sizeof(text), "object %u pushed (%.2f, %.2f) would come within %.2f m of %s %u (%.2f m away)",
+                object.id, heading.x(), heading.y(), n.push_fragile_clearance,
+                static_cast<size_t>(hit) < fragile_count ? "fragile object" : "object beside a fragile one",
+                ids[static_cast<size_t>(hit)], footprintGap(footprint, fragile[static_cast<size_t>(hit)]));
   return text;
 }
 

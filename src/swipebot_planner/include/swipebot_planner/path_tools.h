@@ -112,6 +112,14 @@ bool sweepMeets(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
 double footprintGap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
 
 /**
+ * The indices of others (convex footprints) standing nearer than clearance (m, footprintGap) to one of fragile: a
+ * pushed object that runs into one of them drives it into the fragile object, so a push keeps away from them as from
+ * the fragile objects themselves.
+ */
+std::vector<size_t> besideFragile(const std::vector<std::vector<Eigen::Vector2d>>& others,
+                                  const std::vector<std::vector<Eigen::Vector2d>>& fragile, double clearance);
+
+/**
  * The first of others (convex footprints: the fragile objects) that the footprint, pushed up to distance (m) along
  * direction (unit), comes nearer than clearance (m) to, and nearer than it is now (a push away from or past one it
  * already stands near approaches nothing); checked every 2.5 cm. Touching one already (footprintGap 0), any push with

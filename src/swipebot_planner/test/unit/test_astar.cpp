@@ -657,6 +657,26 @@ TEST(PathTools, APushTowardsAFragileObjectIsSeenBeforeItGetsNearerThanTheClearan
   EXPECT_EQ(sweepApproaches(b.footprint, Eigen::Vector2d(0.0, 1.0), 0.5, goal, 0.3), -1);
 }
 
+TEST(PathTools, AnObjectBesideAFragileOneIsKeptAwayFromToo)
+{
+  // random:121: a trolley pushed into a trash can 0.13 m from a vase moved the vase.
+  const std::vector<std::vector<Eigen::Vector2d>> vase{ box(4, 2.0, 1.0, 2.2, 1.2, 0.0).footprint };
+  const std::vector<std::vector<Eigen::Vector2d>> others{
+    box(1, 1.4, 1.0, 1.87, 1.3, 0.0).footprint,  // 0.13 m left of the vase
+    box(2, 0.5, 1.0, 0.9, 1.3, 0.0).footprint,   // 1.1 m away
+    box(3, 2.3, 1.0, 2.6, 1.2, 0.0).footprint,   // 0.1 m right of it
+  };
+  EXPECT_EQ(besideFragile(others, vase, 0.15), (std::vector<size_t>{ 0, 2 }));
+  EXPECT_EQ(besideFragile(others, vase, 0.05), std::vector<size_t>());
+  EXPECT_TRUE(besideFragile(others, {}, 0.15).empty());
+  // Pushed right, the trolley (0.3 m left of the trash can) comes within the clearance of the trash can.
+  const std::vector<Eigen::Vector2d> trolley = box(2, 0.6, 1.0, 1.1, 1.3, 0.0).footprint;
+  std::vector<std::vector<Eigen::Vector2d>> keep = vase;
+  keep.push_back(others[0]);
+  EXPECT_EQ(sweepApproaches(trolley, Eigen::Vector2d(1.0, 0.0), 0.2, keep, 0.15), 1);
+  EXPECT_EQ(sweepApproaches(trolley, Eigen::Vector2d(1.0, 0.0), 0.2, vase, 0.15), -1);
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a
