@@ -598,30 +598,22 @@ std::string PlannerRos::fragileAhead(const swipebot_msgs::SemanticObject& object
   {
     return "";
   }
-  std::vector<std::vector<Eigen::Vector2d>> fragile;
-  std::vector<uint32_t> ids;
+  std::vector<std::vector<Eigen::Vector2d>> fragile, others;
+  std::vector<uint32_t> ids, other_ids;
   for (const auto& o : objects_)
   {
-    if (o.state == swipebot_msgs::SemanticObject::STATE_FRAGILE && o.id != object.id)
+    if (o.id == object.id)
     {
-      fragile.push_back(fromMsg(o).footprint);
-      ids.push_back(o.id);
+      continue;
     }
+    const bool is_fragile = o.state == swipebot_msgs::SemanticObject::STATE_FRAGILE;
+    (is_fragile ? fragile : others).push_back(fromMsg(o).footprint);
+    (is_fragile ? ids : other_ids).push_back(o.id);
   }
   // An object standing within the clearance of a fragile one is driven into it when the pushed object runs into it
   // (random:121: a trolley pushed 1.5 m into a trash can 0.13 m from a vase moved the vase 0.17 m): it is kept away
   // from like the fragile object itself.
   const size_t fragile_count = fragile.size();
-  std::vector<std::vector<Eigen::Vector2d>> others;
-  std::vector<uint32_t> other_ids;
-  for (const auto& o : objects_)
-  {
-    if (o.id != object.id && o.state != swipebot_msgs::SemanticObject::STATE_FRAGILE)
-    {
-      others.push_back(fromMsg(o).footprint);
-      other_ids.push_back(o.id);
-    }
-  }
   for (const size_t i : besideFragile(others, fragile, n.push_fragile_clearance))
   {
     fragile.push_back(others[i]);

@@ -115,9 +115,9 @@ private:
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
-  /** Seconds since the push direction of object id was latched (latched_since_); -1 when none is. */
   /** The fresh plan, or what is left of route_ from start while it is open and within plan_hysteresis of it. */
   Path chooseRoute(const Eigen::Vector2d& start, Path fresh) const;
+  /** Seconds since the push direction of object id was latched (latched_since_); -1 when none is. */
   double latchedFor(uint32_t id, const ros::Time& now) const;
   /** Footprints of the tracked objects other than id (pushDirection, pushBlocked, pushRoom). */
   std::vector<std::vector<Eigen::Vector2d>> otherFootprints(uint32_t id) const;
