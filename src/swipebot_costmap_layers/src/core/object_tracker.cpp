@@ -565,7 +565,10 @@ void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world)
             distanceToPolygon(world.objects[o].observed, scan.ends[k].x, scan.ends[k].y) <= params_.lidar_attach ? 1
                                                                                                                  : 0;
       }
-      attached[o] = !world.objects[o].observed.empty() && on_surface >= params_.lidar_attach_hits;
+      // An open frame has no surface in the scan plane, only legs (attachPost): a wall or a neighbour
+      // behind a food trolley is not the trolley's (random:53: a wall segment doubled a trolley's footprint).
+      attached[o] = !world.objects[o].observed.empty() && !lidarTransparent(world.objects[o]) &&
+                    on_surface >= params_.lidar_attach_hits;
     }
     if (std::find(attached.begin(), attached.end(), true) == attached.end())
     {
@@ -634,8 +637,10 @@ void ObjectTracker::attachPost(const ScanObservation& scan, const std::pair<std:
   double best_d = params_.lidar_post_reach;
   for (std::size_t o = 0; o < world.objects.size(); ++o)
   {
+    // Only an open frame stands on legs: a post near a box is something else (random:64, a leg of a
+    // trolley the camera had not seen joined a pushed box 0.5 m away, which then closed the gap beside it).
     const Polygon& hull = world.objects[o].observed;
-    const double d = hull.empty() ? 1e300 : distanceToPolygon(hull, p.x, p.y);
+    const double d = hull.empty() || !lidarTransparent(world.objects[o]) ? 1e300 : distanceToPolygon(hull, p.x, p.y);
     if (d <= best_d)
     {
       best = o;

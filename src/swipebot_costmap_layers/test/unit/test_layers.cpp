@@ -334,6 +334,57 @@ TEST(Tracker, AThinPostBesideAnObjectIsItsLegNotAnObstacle)
   int i, j;
   control.costmap.master().worldToMap(1.71, 0.455, i, j);
   EXPECT_EQ(control.static_layer->grid()->cost(i, j), kLethalObstacle) << "control: with the rule off, a lethal post";
+
+  // A box has no legs: the same post beside a box (random:64: an unseen trolley's leg beside a pushed box)
+  // stays an obstacle, and the box's footprint does not reach out to it.
+  scene.boxes[0] = box(1.5, -0.2, 1.9, 0.2, 0.45, 1);
+  test::Stack boxed;
+  boxed.see(scene);
+  boxed.scan(scene);
+  boxed.costmap.update();
+  ASSERT_EQ(boxed.costmap.objects().size(), 1u);
+  max_y = -1e9;
+  for (const Point2& v : boxed.costmap.objects()[0].footprint)
+  {
+    max_y = std::max(max_y, v.y);
+  }
+  EXPECT_LT(max_y, 0.3) << "a post does not join a box";
+  boxed.costmap.master().worldToMap(1.71, 0.455, i, j);
+  EXPECT_EQ(boxed.static_layer->grid()->cost(i, j), kLethalObstacle) << "a post beside a box is an obstacle";
+}
+
+TEST(Tracker, AWallBehindAnOpenFrameDoesNotJoinItsFootprint)
+{
+  // A food trolley's tray (below the LIDAR's plane) against a wall: the wall's segment touches the
+  // tray's camera hull, but an open frame has no surface in the scan plane (random:53: the wall doubled
+  // a trolley's footprint). Control: the same wall behind a box of that size is its surface and joins.
+  const auto extent = [](const test::Stack& s)
+  {
+    double lo = 1e9, hi = -1e9;
+    for (const Point2& v : s.costmap.objects().at(0).footprint)
+    {
+      lo = std::min(lo, v.y);
+      hi = std::max(hi, v.y);
+    }
+    return hi - lo;
+  };
+  synthetic::Scene scene;
+  scene.boxes = { box(1.5, -0.2, 1.9, 0.2, 0.19, 3), wall(1.91, -1.0, 2.0, 1.0) };
+  test::Stack trolley;
+  trolley.see(scene);
+  trolley.scan(scene);
+  trolley.costmap.update();
+  ASSERT_EQ(trolley.costmap.objects().size(), 1u);
+  EXPECT_LT(extent(trolley), 0.45) << "the wall is not the trolley's";
+  EXPECT_EQ(trolley.cost(1.92, 0.6), kLethalObstacle) << "the wall stays a wall";
+
+  scene.boxes[0] = box(1.5, -0.2, 1.9, 0.2, 0.19, 1);
+  test::Stack boxed;
+  boxed.see(scene);
+  boxed.scan(scene);
+  boxed.costmap.update();
+  ASSERT_EQ(boxed.costmap.objects().size(), 1u);
+  EXPECT_GT(extent(boxed), 0.6) << "control: a box's LIDAR surface grows its footprint (lidar_growth)";
 }
 
 TEST(StaticLayer, GrazingRaysDoNotEraseAWall)
