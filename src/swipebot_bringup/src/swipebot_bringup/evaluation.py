@@ -68,6 +68,9 @@ class RunRecord:
     motion_after_end_m: float | None = None  # motion in [1 s, 2 s] (sim) after the verdict
     solvable: bool | None = None  # a way exists pushing only objects the drive can move (ground truth)
     clearance_m: float | None = None  # that way's clearance beyond the robot radius (0.05 m steps), None: no way
+    # A failed run only: a way from where the robot stopped to the goal, pushing nothing, with MIN_CLEARANCE_M
+    # to spare, in the true final world (True: the stack gave up on a passable world; False: it was blocked).
+    way_open_at_end: bool | None = None
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -223,6 +226,7 @@ class RunMetrics:
     effort_efficiency: float
     fragile_moved: int = 0
     clearance_m: float | None = None
+    way_open_at_end: bool | None = None
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -252,6 +256,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         effort_efficiency=round(effort_eff, 4),
         fragile_moved=fragile_moved(record.objects_start, record.objects_end),
         clearance_m=record.clearance_m,
+        way_open_at_end=record.way_open_at_end,
     )
 
 
@@ -287,6 +292,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "fragile_contacts": int(sum(r.fragile_contacts for r in items)),
                 "fragile_moved": int(sum(r.fragile_moved for r in items)),
                 "mean_ins": float(np.mean([r.ins for r in items])),
+                "failed_way_open": sum(1 for r in items if not r.success and r.way_open_at_end),
             }
         )
     return out
@@ -295,17 +301,17 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
-        " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS |"
-        % (100 * MIN_CLEARANCE_M)
+        " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS"
+        " | failed, way open |" % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 13]
+    lines = [head, "|" + "---|" * 14]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -324,6 +330,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 s["fragile_contacts"],
                 s.get("fragile_moved", 0),
                 s["mean_ins"],
+                s.get("failed_way_open", 0),
             )
         )
     return "\n".join(lines) + "\n"

@@ -226,6 +226,26 @@ def solvable_clearance(
     return clearance
 
 
+def way_open_at_end(scenario, classes, objects_end: dict, robot_end: tuple[float, float]) -> bool:
+    """Whether, in the true world a run left behind, a way led from where the robot stopped to the goal
+    without pushing anything, with ``ev.MIN_CLEARANCE_M`` to spare beyond the robot radius (fragile
+    objects with their keep-out): a failed run with one gave up on a passable world (what the costmap or
+    the planner believed), one without was blocked (a jam, an object pushed into the only gap)."""
+    footprints = {name: pose.footprint for name, pose in objects_end.items() if pose.footprint}
+    return (
+        shortest_path(
+            scenario,
+            classes,
+            robot_radius=0.25 + ev.MIN_CLEARANCE_M,
+            max_push_force=0.0,
+            keep_out=True,
+            footprints=footprints,
+            start=robot_end,
+        )
+        is not None
+    )
+
+
 def shortest_path(
     scenario,
     classes,
@@ -233,13 +253,17 @@ def shortest_path(
     robot_radius: float = 0.25,
     max_push_force: float | None = None,
     keep_out: bool = False,
+    footprints: dict | None = None,
+    start: tuple[float, float] | None = None,
 ) -> float | None:
     """L* for INS: walls and non-movable objects stay, movable objects are removed.
 
     With ``max_push_force`` (N), movable objects whose sliding friction (mass * g * friction)
-    exceeds it stay too: then a length means the scenario is solvable by pushing. With
-    ``keep_out``, fragile objects also keep their class's ``keep_out_m`` margin (the clearance
-    the stack never gives up), so that a length means solvable without passing closer.
+    exceeds it stay too: then a length means the scenario is solvable by pushing (0: every object
+    stays, nothing is pushed). With ``keep_out``, fragile objects also keep their class's
+    ``keep_out_m`` margin (the clearance the stack never gives up), so that a length means solvable
+    without passing closer. ``footprints`` (object name -> polygon) puts objects where they are at
+    the end of a run instead of where the scenario starts them, ``start`` the robot.
     """
     import numpy as np
 
@@ -261,6 +285,9 @@ def shortest_path(
             inside ^= cond & (gx < xint)
         return inside
 
+    def footprint(obj):
+        return footprints[obj.name] if footprints and obj.name in footprints else obj.footprint()
+
     for wall in scenario.all_walls():
         blocked |= fill_polygon(ev.wall_polygon(wall))
     for obj in scenario.objects:
@@ -270,11 +297,11 @@ def shortest_path(
             cls = None
         too_heavy = max_push_force is not None and obj.mass * 9.81 * obj.friction > max_push_force
         if keep_out and cls is not None and cls.fragile and cls.keep_out_m > 0:
-            blocked |= ev.inflate(fill_polygon(obj.footprint()), int(round(cls.keep_out_m / resolution)))
+            blocked |= ev.inflate(fill_polygon(footprint(obj)), int(round(cls.keep_out_m / resolution)))
         elif cls is None or not cls.movable or too_heavy:
-            blocked |= fill_polygon(obj.footprint())
+            blocked |= fill_polygon(footprint(obj))
     blocked = ev.inflate(blocked, int(math.ceil(robot_radius / resolution)))
-    start = (scenario.robot_start.x, scenario.robot_start.y)
+    start = start if start is not None else (scenario.robot_start.x, scenario.robot_start.y)
     goal = (scenario.goal.x, scenario.goal.y)
     return ev.shortest_path_length(blocked, resolution, (x0, y0), start, goal)
 
@@ -513,6 +540,10 @@ class Bringup:
         after = recorder.trajectory[-1] if recorder.trajectory else None
         reason = "" if success else "%s: %s" % (GoalStatus.to_string(state), text or "no reason given")
         record = self._record(recorder, success, reason, elapsed if success else None, wall_start, classes)
+        if not success and record.trajectory:
+            record.way_open_at_end = way_open_at_end(
+                self.scenario, classes, record.objects_end, (record.trajectory[-1][1], record.trajectory[-1][2])
+            )
         if before is not None and after is not None:
             record.motion_after_end_m = math.hypot(after[1] - before[1], after[2] - before[2])
         return record

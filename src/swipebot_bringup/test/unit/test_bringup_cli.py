@@ -2,7 +2,14 @@
 
 import pytest
 
-from swipebot_bringup.launcher import Bringup, costmap_geometry, node_overrides, shortest_path, solvable_clearance
+from swipebot_bringup.launcher import (
+    Bringup,
+    costmap_geometry,
+    node_overrides,
+    shortest_path,
+    solvable_clearance,
+    way_open_at_end,
+)
 from swipebot_bringup.options import BringupOptions, parse
 
 
@@ -102,6 +109,32 @@ def test_the_clearance_of_the_way_is_what_it_leaves_beyond_the_robot():
     assert 0.05 <= solvable_clearance(corridor(2.2), classes) <= 0.15
     assert solvable_clearance(corridor(1.6), classes) is None
     assert solvable_clearance(corridor(4.0), classes) == pytest.approx(0.2)
+
+
+def test_a_way_open_at_the_end_is_judged_where_the_objects_and_the_robot_ended_up():
+    # A 1.8 m corridor with a 0.4 m box in the middle of it leaves 0.7 m each side: room for the robot (0.5 m)
+    # with 5 cm to spare. Pushed against the wall (its end footprint), it leaves 1.3 m on the other side; pushed
+    # across the corridor, turned, it closes it; and where the robot stopped, behind a wall, nothing is open.
+    from swipebot_bringup import evaluation as ev
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import Corridor, ObjectSpec, Pose2D, Scenario, Wall
+
+    classes = load_semantic_classes()
+    box = ObjectSpec("box", "box", (0.4, 0.4, 0.4), 3.0, Pose2D(2.0, 0.0, 0.0))
+    sc = Scenario("box", Pose2D(0.0, 0.0, 0.0), Pose2D(4.0, 0.0, 0.0), (box,), Corridor(6.0, 1.8))
+
+    def square(x, y, hx, hy):
+        return [(x - hx, y - hy), (x + hx, y - hy), (x + hx, y + hy), (x - hx, y + hy)]
+
+    def end(poly):
+        return {"box": ev.ObjectPose("box", "box", 2.0, 0.0, mass=3.0, footprint=poly)}
+
+    assert way_open_at_end(sc, classes, end(square(2.0, 0.0, 0.2, 0.2)), (0.0, 0.0))
+    assert way_open_at_end(sc, classes, end(square(2.0, 0.55, 0.2, 0.2)), (0.0, 0.0))
+    assert not way_open_at_end(sc, classes, end(square(2.0, 0.0, 0.2, 0.65)), (0.0, 0.0)), "across the corridor"
+    assert way_open_at_end(sc, classes, end(square(2.0, 0.0, 0.2, 0.65)), (3.0, 0.0)), "the robot got past it"
+    walled = Scenario("walled", sc.robot_start, sc.goal, (box,), sc.corridor, walls=(Wall(1.0, 0.0, 1.6, 1.5708),))
+    assert not way_open_at_end(walled, classes, end(square(2.0, 0.55, 0.2, 0.2)), (0.0, 0.0))
 
 
 def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, monkeypatch):

@@ -106,6 +106,16 @@ def test_summary_and_table():
     s = ev.summarize(tight)[0]
     assert (s["success_rate_solvable"], s["roomy_runs"], s["success_rate_roomy"]) == (0.5, 1, 1.0)
     assert "| 50 % of 2 | 100 % of 1 |" in ev.markdown_table([s])
+    # Failures with a way open at the end (the stack gave up on a passable world) are counted apart.
+    failed = [
+        ev.metrics(record(success=False, way_open_at_end=True)),
+        ev.metrics(record(seed=1, success=False, way_open_at_end=False)),
+        ev.metrics(record(seed=2)),
+    ]
+    s = ev.summarize(failed)[0]
+    assert s["failed_way_open"] == 1
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 |")
+    assert ev.RunRecord.from_dict(record(success=False, way_open_at_end=True).to_dict()).way_open_at_end is True
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
