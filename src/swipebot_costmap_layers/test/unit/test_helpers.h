@@ -2,7 +2,9 @@
 #ifndef SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
 #define SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
 
+#include <algorithm>
 #include <memory>
+#include <utility>
 
 #include "../../bench/synthetic_scene.h"
 #include "swipebot_costmap_layers/inflation_layer.h"
@@ -45,6 +47,24 @@ struct Stack
   {
     costmap.setRobotPose(scene.robot_x, scene.robot_y);
     costmap.addScan(synthetic::renderScan(scene));
+  }
+  /// One camera view and one scan of the scene, then a layer update.
+  void observe(const synthetic::Scene& scene)
+  {
+    see(scene);
+    scan(scene);
+    costmap.update();
+  }
+  /// The y extent (min, max) of the first tracked object's footprint.
+  std::pair<double, double> footprintY() const
+  {
+    std::pair<double, double> out{ 1e9, -1e9 };
+    for (const Point2& v : costmap.objects().at(0).footprint)
+    {
+      out.first = std::min(out.first, v.y);
+      out.second = std::max(out.second, v.y);
+    }
+    return out;
   }
   std::uint8_t cost(double x, double y) const
   {

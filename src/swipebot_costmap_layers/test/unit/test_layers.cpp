@@ -303,54 +303,35 @@ TEST(Tracker, AThinPostBesideAnObjectIsItsLegNotAnObstacle)
   synthetic::Scene scene;
   scene.boxes = { box(1.5, -0.2, 1.9, 0.2, 0.45, 3), wall(1.7, 0.45, 1.724, 0.474), wall(1.7, -0.57, 1.82, -0.45),
                   wall(1.7, 0.9, 1.724, 0.924) };
-  s.see(scene);
-  s.scan(scene);
-  s.costmap.update();
+  s.observe(scene);
   ASSERT_EQ(s.costmap.objects().size(), 1u);
-  const auto staticCost = [&](double x, double y)
+  const auto staticCost = [](const test::Stack& stack, double x, double y)
   {
     int i, j;
-    s.costmap.master().worldToMap(x, y, i, j);
-    return s.static_layer->grid()->cost(i, j);
+    stack.costmap.master().worldToMap(x, y, i, j);
+    return stack.static_layer->grid()->cost(i, j);
   };
-  double max_y = -1e9;
-  for (const Point2& v : s.costmap.objects()[0].footprint)
-  {
-    max_y = std::max(max_y, v.y);
-  }
-  EXPECT_NEAR(max_y, 0.45, 0.03) << "the leg joins the footprint";
-  EXPECT_EQ(staticCost(1.71, 0.455), kFreeSpace) << "the leg is the object's, not an unknown obstacle";
-  EXPECT_EQ(staticCost(1.71, -0.455), kLethalObstacle) << "a column as wide as a vase is no leg";
-  EXPECT_EQ(staticCost(1.71, 0.905), kLethalObstacle) << "a post beyond lidar_post_reach is no leg";
+  EXPECT_NEAR(s.footprintY().second, 0.45, 0.03) << "the leg joins the footprint";
+  EXPECT_EQ(staticCost(s, 1.71, 0.455), kFreeSpace) << "the leg is the object's, not an unknown obstacle";
+  EXPECT_EQ(staticCost(s, 1.71, -0.455), kLethalObstacle) << "a column as wide as a vase is no leg";
+  EXPECT_EQ(staticCost(s, 1.71, 0.905), kLethalObstacle) << "a post beyond lidar_post_reach is no leg";
 
   TrackerParams off;
   off.lidar_post_reach = 0.0;
   CostmapParams p;
   p.tracker = off;
   test::Stack control(p);
-  control.see(scene);
-  control.scan(scene);
-  control.costmap.update();
-  int i, j;
-  control.costmap.master().worldToMap(1.71, 0.455, i, j);
-  EXPECT_EQ(control.static_layer->grid()->cost(i, j), kLethalObstacle) << "control: with the rule off, a lethal post";
+  control.observe(scene);
+  EXPECT_EQ(staticCost(control, 1.71, 0.455), kLethalObstacle) << "control: with the rule off, a lethal post";
 
   // A box has no legs: the same post beside a box (random:64: an unseen trolley's leg beside a pushed box)
   // stays an obstacle, and the box's footprint does not reach out to it.
   scene.boxes[0] = box(1.5, -0.2, 1.9, 0.2, 0.45, 1);
   test::Stack boxed;
-  boxed.see(scene);
-  boxed.scan(scene);
-  boxed.costmap.update();
+  boxed.observe(scene);
   ASSERT_EQ(boxed.costmap.objects().size(), 1u);
-  max_y = -1e9;
-  for (const Point2& v : boxed.costmap.objects()[0].footprint)
-  {
-    max_y = std::max(max_y, v.y);
-  }
-  EXPECT_LT(max_y, 0.3) << "a post does not join a box";
-  boxed.costmap.master().worldToMap(1.71, 0.455, i, j);
-  EXPECT_EQ(boxed.static_layer->grid()->cost(i, j), kLethalObstacle) << "a post beside a box is an obstacle";
+  EXPECT_LT(boxed.footprintY().second, 0.3) << "a post does not join a box";
+  EXPECT_EQ(staticCost(boxed, 1.71, 0.455), kLethalObstacle) << "a post beside a box is an obstacle";
 }
 
 TEST(Tracker, AWallBehindAnOpenFrameDoesNotJoinItsFootprint)
@@ -358,31 +339,18 @@ TEST(Tracker, AWallBehindAnOpenFrameDoesNotJoinItsFootprint)
   // A food trolley's tray (below the LIDAR's plane) against a wall: the wall's segment touches the
   // tray's camera hull, but an open frame has no surface in the scan plane (random:53: the wall doubled
   // a trolley's footprint). Control: the same wall behind a box of that size is its surface and joins.
-  const auto extent = [](const test::Stack& s)
-  {
-    double lo = 1e9, hi = -1e9;
-    for (const Point2& v : s.costmap.objects().at(0).footprint)
-    {
-      lo = std::min(lo, v.y);
-      hi = std::max(hi, v.y);
-    }
-    return hi - lo;
-  };
+  const auto extent = [](const test::Stack& s) { return s.footprintY().second - s.footprintY().first; };
   synthetic::Scene scene;
   scene.boxes = { box(1.5, -0.2, 1.9, 0.2, 0.19, 3), wall(1.91, -1.0, 2.0, 1.0) };
   test::Stack trolley;
-  trolley.see(scene);
-  trolley.scan(scene);
-  trolley.costmap.update();
+  trolley.observe(scene);
   ASSERT_EQ(trolley.costmap.objects().size(), 1u);
   EXPECT_LT(extent(trolley), 0.45) << "the wall is not the trolley's";
   EXPECT_EQ(trolley.cost(1.92, 0.6), kLethalObstacle) << "the wall stays a wall";
 
   scene.boxes[0] = box(1.5, -0.2, 1.9, 0.2, 0.19, 1);
   test::Stack boxed;
-  boxed.see(scene);
-  boxed.scan(scene);
-  boxed.costmap.update();
+  boxed.observe(scene);
   ASSERT_EQ(boxed.costmap.objects().size(), 1u);
   EXPECT_GT(extent(boxed), 0.6) << "control: a box's LIDAR surface grows its footprint (lidar_growth)";
 }
