@@ -553,22 +553,26 @@ void ObjectTracker::growWithScan(const ScanObservation& scan, WorldModel& world)
   {
     grown.push_back(obj.observed);
   }
+  // An open frame has no surface in the scan plane, only legs (attachPost): a wall or a neighbour
+  // behind a food trolley is not the trolley's (random:53: a wall segment doubled a trolley's footprint).
+  std::vector<bool> has_surface(world.objects.size());
+  for (std::size_t o = 0; o < world.objects.size(); ++o)
+  {
+    has_surface[o] = !world.objects[o].observed.empty() && !lidarTransparent(world.objects[o]);
+  }
   std::vector<bool> attached(world.objects.size());
   for (const auto& seg : segments)
   {
     for (std::size_t o = 0; o < world.objects.size(); ++o)
     {
       int on_surface = 0;
-      for (std::size_t k = seg.first; k < seg.second && on_surface < params_.lidar_attach_hits; ++k)
+      for (std::size_t k = seg.first; has_surface[o] && k < seg.second && on_surface < params_.lidar_attach_hits; ++k)
       {
         on_surface +=
             distanceToPolygon(world.objects[o].observed, scan.ends[k].x, scan.ends[k].y) <= params_.lidar_attach ? 1
                                                                                                                  : 0;
       }
-      // An open frame has no surface in the scan plane, only legs (attachPost): a wall or a neighbour
-      // behind a food trolley is not the trolley's (random:53: a wall segment doubled a trolley's footprint).
-      attached[o] = !world.objects[o].observed.empty() && !lidarTransparent(world.objects[o]) &&
-                    on_surface >= params_.lidar_attach_hits;
+      attached[o] = on_surface >= params_.lidar_attach_hits;
     }
     if (std::find(attached.begin(), attached.end(), true) == attached.end())
     {
