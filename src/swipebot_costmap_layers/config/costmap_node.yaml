@@ -75,6 +75,8 @@ static_layer:             # published on /costmap/static
   explain_margin: 0.1     # m: hits within this of a tracked object's footprint are that object, not lethal
   static_map: ""          # optional map_server YAML (+ PGM): occupied cells lethal
   track_unknown: false    # true: the static map's unknown cells are 255 (unknown) instead of free
+  track_unknown_space: true  # cells no sensor has looked at (no LIDAR ray, no floor seen by the camera, never under
+                          # the robot) are 255 (unknown, -1 when published), not free: beyond walls, in shadows
 
 unmovable_layer:          # published on /costmap/unmovable; fragile margin = keep_out_m of the class
   enabled: true
@@ -92,5 +94,7 @@ inflation_layer:
   inflation_radius: 0.6             # m: lethal cells inflated out to this distance
   cost_scaling_factor: 10.0         # 1/m: 252 * exp(-factor * (d - robot_radius)) beyond the inscribed radius
   inflate_movable: true             # movable objects inflated by their own cost (never 253/254)
+  inflate_unknown: false            # false (costmap_2d's default): unknown cells take only inscribed costs, so
+                                    #   a wall's inflation does not make the unseen space behind it known
   movable_inflation_radius: 0.6     # m
   movable_cost_scaling_factor: 10.0 # 1/m

@@ -67,13 +67,17 @@ push_outcome_step: 0.25         #   m: at each step (up to where it would run in
                                 #   way round the object pushes nothing else, it is set aside (planned round, not
                                 #   pushed), else pushed as planned. Pushed as far as its way opens, it is set aside too
                                 #   (if the costmap then agrees) (0 = off)
+push_outcome_seen_only: true    # the look-ahead counts only ways through space the costmap has seen (its unknown cells
+                                #   blocked): a way round out through a wall the LIDAR never saw is none; while the goal
+                                #   itself is unseen the push goes as planned and is looked at again at its next push
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale
 nominal_speed: 0.3              # m/s: a push cost of t s is charged as t * nominal_speed metres, once per object entered
 robot_radius: 0.25              # m: a movable object's zone = footprint dilated by this (robot centre there = contact)
 footprint_margin: 0.1           # m: lethal cells farther than this from a movable footprint (walls) stay lethal in its zone
-allow_unknown: false            # plan through unknown (-1) cells at the highest non-lethal cost
+allow_unknown: true             # plan through unknown (-1) cells (the costmap tracks where no sensor has looked) ...
+unknown_cost: 0                 #   ... priced at this cost (0..252; 0 = as free space: a robot without a map explores)
 allow_push: true                # false = the lethal baseline (classic navigation): every movable object's zone is
                                 #   blocked like a lethal obstacle, nothing is ever pushed
 

@@ -269,9 +269,8 @@ bool blockedAhead(const SearchGrid& grid, const Path& path, size_t from, double 
                     {
                       return false;
                     }
-                    const uint8_t raw = grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x];
                     const uint32_t object = grid.zone_object[grid.zoneAt(c)];
-                    if (raw >= kCostLethal && !(object != 0 && object == pushed_object))
+                    if (obstacleAt(grid, c) && !(object != 0 && object == pushed_object))
                     {
                       blocked = true;
                       return false;
@@ -330,8 +329,7 @@ bool sweepClear(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foot
     {
       const Cell c{ x, y };
       const Eigen::Vector2d q = grid.cellCenter(c);
-      if (grid.raw_cost[static_cast<size_t>(y) * grid.width + x] < kCostLethal ||
-          distanceToPolygon(q, footprint) <= margin)
+      if (!obstacleAt(grid, c) || distanceToPolygon(q, footprint) <= margin)
       {
         continue;  // free, or the object's own cells
       }
@@ -696,11 +694,8 @@ bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double dist
     return true;
   }
   bool clear = true;
-  forEachCellNear(
-      grid, { p }, distance,
-      [&](const Cell& c, double d) {
-        clear = clear && !(d < distance && grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x] >= kCostLethal);
-      });
+  forEachCellNear(grid, { p }, distance,
+                  [&](const Cell& c, double d) { clear = clear && !(d < distance && obstacleAt(grid, c)); });
   return clear;
 }
 

@@ -115,12 +115,14 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_goal_clearance", n.push_goal_clearance);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
+  get("push_outcome_seen_only", n.push_outcome_seen_only);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
   get("robot_radius", g.robot_radius);
   get("footprint_margin", g.footprint_margin);
   get("allow_unknown", g.allow_unknown);
+  get("unknown_cost", g.unknown_cost);
   get("allow_push", g.allow_push);
   AStarParams& a = c.astar;
   get("planner_timeout", a.timeout);
@@ -466,7 +468,11 @@ void PlannerRos::rebuildGrid()
     heavy.push_back(o);
   }
   SearchGrid next = buildSearchGrid(*costs_, movable, blocked, config_.grid, heavy);
-  world_ = PlanningWorld{ *costs_, config_.grid, std::move(movable), std::move(blocked), std::move(heavy) };
+  // The look-ahead's world: with push_outcome_seen_only a way through space no sensor has looked at is none (random:62:
+  // the way round a pushed box left the corridor through the wall behind the robot, which the LIDAR had not seen).
+  SearchGridParams look_ahead = config_.grid;
+  look_ahead.allow_unknown = look_ahead.allow_unknown && !config_.node.push_outcome_seen_only;
+  world_ = PlanningWorld{ *costs_, look_ahead, std::move(movable), std::move(blocked), std::move(heavy) };
   // An unchanged world keeps the grid's version, so the planner answers replans from its previous search.
   const bool same = have_grid_ && next.width == grid_.width && next.height == grid_.height &&
                     next.resolution == grid_.resolution && next.origin_x == grid_.origin_x &&
@@ -742,8 +748,16 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   {
     return true;
   }
-  const ros::WallTime started = ros::WallTime::now();
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+  Cell goal_cell;
+  if (n.push_outcome_seen_only && costs_ && costs_->worldToCell(goal, &goal_cell) &&
+      costs_->at(goal_cell) == kCostUnknown)
+  {
+    ROS_DEBUG("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
+              id);
+    return true;  // no way through seen space can reach it yet: push as planned, not released
+  }
+  const ros::WallTime started = ros::WallTime::now();
   PushOutcomeParams params;
   params.step = n.push_outcome_step;
   params.max_distance = n.push_outcome_distance;

@@ -60,6 +60,10 @@ std::string SearchGridParams::validate() const
   {
     return "nominal_speed must be > 0";
   }
+  if (!(unknown_cost >= 0.0 && unknown_cost <= kCostMaxNonLethal))
+  {
+    return "unknown_cost must be in [0, 252]";
+  }
   if (!(robot_radius >= 0.0))
   {
     return "robot_radius must be >= 0";
@@ -108,7 +112,8 @@ float stepFactor(uint8_t cost, const SearchGridParams& params)
 {
   if (cost == kCostUnknown)
   {
-    return params.allow_unknown ? static_cast<float>(1.0 + params.cost_weight) : kBlocked;
+    return params.allow_unknown ? static_cast<float>(1.0 + params.cost_weight * params.unknown_cost / kCostMaxNonLethal)
+                                : kBlocked;
   }
   if (cost >= kCostInscribed)
   {
@@ -216,7 +221,8 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
                       }
                       zone_distance[idx] = static_cast<float>(d);
                       grid.zone[idx] = k;
-                      grid.factor[idx] = raw >= kCostInscribed && touchesForeign(c, object) ? kBlocked : 1.0f;
+                      grid.factor[idx] =
+                          raw >= kCostInscribed && raw != kCostUnknown && touchesForeign(c, object) ? kBlocked : 1.0f;
                     });
   }
   const auto block = [&](const MovableObject& object)

@@ -3,8 +3,11 @@
 // tracked object's footprint (grown by explain_margin) explains it -- the explanation is redone
 // every update from the current objects, so an object first seen by LIDAR only is lethal until
 // the camera recognises it. Optionally a map_server static map (occupied: lethal). The robot's
-// own footprint is never marked.
-// Parameters (~<name>/): enabled, static_map, track_unknown, explain_margin, use_lidar.
+// own footprint is never marked. With track_unknown_space (costmap_2d's obstacle-layer name) a
+// cell no sensor has looked at -- no LIDAR ray crossed or ended in it, the camera never saw its
+// floor, the robot never stood on it -- is unknown (255), not free: beyond walls, in shadows.
+// Parameters (~<name>/): enabled, static_map, track_unknown, track_unknown_space, explain_margin,
+// use_lidar.
 #ifndef SWIPEBOT_COSTMAP_LAYERS_STATIC_LAYER_H
 #define SWIPEBOT_COSTMAP_LAYERS_STATIC_LAYER_H
 
@@ -13,6 +16,7 @@
 
 #include "swipebot_costmap_layers/layer.h"
 #include "swipebot_costmap_layers/static_map.h"
+#include "swipebot_costmap_layers/world_model.h"
 
 namespace swipebot_costmap_layers
 {
@@ -39,14 +43,18 @@ protected:
 
 private:
   void consumeScans();
+  /// track_unknown_space: free cells no sensor has looked at become unknown in grid_.
+  void markUnseenUnknown(const WorldModel& world);
 
   CostmapGrid grid_;
   std::vector<std::uint8_t> hits_;       ///< 1: a LIDAR return was seen here and not cleared since
   std::vector<std::uint8_t> explained_;  ///< per update: cells covered by a tracked object
+  std::vector<std::uint8_t> seen_;       ///< 1: some sensor has looked at this cell (track_unknown_space)
   std::vector<std::uint8_t> static_costs_;
   StaticMap static_map_;
   bool has_static_map_{ false };
   bool track_unknown_{ false };
+  bool track_unknown_space_{ false };
   bool use_lidar_{ true };
   double explain_margin_{ 0.1 };
 };

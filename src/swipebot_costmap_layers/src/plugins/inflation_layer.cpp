@@ -16,6 +16,7 @@ void InflationLayer::onInitialize(const ParamReader& params)
   inflation_radius_ = params.param("inflation_radius", inflation_radius_);
   cost_scaling_factor_ = params.param("cost_scaling_factor", cost_scaling_factor_);
   inflate_movable_ = params.param("inflate_movable", inflate_movable_);
+  inflate_unknown_ = params.param("inflate_unknown", inflate_unknown_);
   movable_inflation_radius_ = params.param("movable_inflation_radius", inflation_radius_);
   movable_cost_scaling_factor_ = params.param("movable_cost_scaling_factor", cost_scaling_factor_);
   if (!(inflation_radius_ >= 0.0 && movable_inflation_radius_ >= 0.0))
@@ -138,7 +139,9 @@ void InflationLayer::updateCosts(CostmapGrid& master, const CellBounds& b)
       {
         continue;
       }
-      if (out[k] == kNoInformation || out[k] < v)
+      // costmap_2d's rule: an unknown cell takes only an inscribed (or higher) cost unless inflate_unknown -- a
+      // wall's inflation beyond it must not make the space behind the wall known (a way round "through" it).
+      if (out[k] == kNoInformation ? (inflate_unknown_ || v >= kInscribedInflatedObstacle) : out[k] < v)
       {
         out[k] = v;
       }

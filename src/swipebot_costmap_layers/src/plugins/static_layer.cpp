@@ -13,6 +13,7 @@ namespace swipebot_costmap_layers
 void StaticLayer::onInitialize(const ParamReader& params)
 {
   track_unknown_ = params.param("track_unknown", false);
+  track_unknown_space_ = params.param("track_unknown_space", false);
   use_lidar_ = params.param("use_lidar", true);
   explain_margin_ = params.param("explain_margin", 0.1);
   if (!(explain_margin_ >= 0.0))
@@ -33,6 +34,7 @@ void StaticLayer::matchSize()
   grid_.resize(m.sizeX(), m.sizeY(), m.resolution(), m.originX(), m.originY());
   hits_.assign(grid_.numCells(), 0);
   explained_.assign(grid_.numCells(), 0);
+  seen_.assign(grid_.numCells(), 0);
   static_costs_.assign(grid_.numCells(), kFreeSpace);
   if (has_static_map_)
   {
@@ -63,6 +65,7 @@ void StaticLayer::setStaticMap(const StaticMap& map)
 void StaticLayer::reset()
 {
   std::fill(hits_.begin(), hits_.end(), 0);
+  std::fill(seen_.begin(), seen_.end(), 0);
   grid_.reset();
 }
 
@@ -87,19 +90,49 @@ void StaticLayer::consumeScans()
       int ei, ej;
       grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej);
       raytraceLine(grid_, oi, oj, ei, ej, std::abs(ei - oi) + std::abs(ej - oj) + 1,
-                   [&](int i, int j) { hits_[grid_.index(i, j)] = 0; });
+                   [&](int i, int j)
+                   {
+                     const std::size_t c = grid_.index(i, j);
+                     hits_[c] = 0;
+                     seen_[c] = 1;
+                   });
     }
     for (std::size_t k = 0; k < scan.ends.size(); ++k)
     {
       int ei, ej;
-      if (scan.hit[k] && grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej) &&
-          !world.inRobotFootprint(scan.ends[k].x, scan.ends[k].y))
+      if (scan.hit[k] && grid_.worldToMap(scan.ends[k].x, scan.ends[k].y, ei, ej))
       {
-        hits_[grid_.index(ei, ej)] = 1;
+        seen_[grid_.index(ei, ej)] = 1;
+        if (!world.inRobotFootprint(scan.ends[k].x, scan.ends[k].y))
+        {
+          hits_[grid_.index(ei, ej)] = 1;
+        }
       }
     }
   }
   world.pending_scans.clear();
+}
+
+void StaticLayer::markUnseenUnknown(const WorldModel& world)
+{
+  // The camera's floor and the robot's disc are looked at too (free_epoch: proven free at some update).
+  const bool camera = world.free_epoch.size() == seen_.size();
+  if (world.robot_valid)
+  {
+    rasterizePolygon(grid_, Polygon{ world.robot }, world.robot_radius,
+                     [&](int i, int j) { seen_[grid_.index(i, j)] = 1; });
+  }
+  for (std::size_t k = 0; k < seen_.size(); ++k)
+  {
+    if (camera && world.free_epoch[k] != 0)
+    {
+      seen_[k] = 1;
+    }
+    if (!seen_[k] && grid_.costs()[k] == kFreeSpace)
+    {
+      grid_.costs()[k] = kNoInformation;
+    }
+  }
 }
 
 void StaticLayer::updateBounds(double /*robot_x*/, double /*robot_y*/, Bounds& bounds)
@@ -123,6 +156,10 @@ void StaticLayer::updateCosts(CostmapGrid& master, const CellBounds& bounds)
     rasterizePolygon(grid_, obj.footprint, explain_margin_, [&](int i, int j) { explained_[grid_.index(i, j)] = 1; });
   }
   std::copy(static_costs_.begin(), static_costs_.end(), grid_.costs().begin());
+  if (track_unknown_space_)
+  {
+    markUnseenUnknown(world);
+  }
   const double r = world.robot_radius;
   for (int j = bounds.min_j; j < bounds.max_j; ++j)
   {

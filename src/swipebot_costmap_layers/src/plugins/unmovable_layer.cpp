@@ -27,7 +27,9 @@ void UnmovableLayer::updateCosts(CostmapGrid& master, const CellBounds& bounds)
       paint(obj, cls ? cls->keep_out_m : 0.0, kLethalObstacle, true);
     }
   }
-  updateWithMax(master, grid_, bounds);
+  // Only the painted cells: the layer knows nothing of the rest, which stays what the layers below made it
+  // (updateWithMax would write this grid's free background over the static layer's unknown cells).
+  mergeTagged(master, bounds, true);
 }
 
 }  // namespace swipebot_costmap_layers

@@ -24,10 +24,11 @@ inline swipebot_msgs::SemanticClasses classes()
 /// The default layer stack on the default 20 m x 20 m grid.
 struct Stack
 {
-  explicit Stack(const CostmapParams& p = CostmapParams()) : costmap(p, classes())
+  explicit Stack(const CostmapParams& p = CostmapParams(), const MapParamReader& static_params = MapParamReader())
+    : costmap(p, classes())
   {
     const MapParamReader none;
-    costmap.addLayer(static_layer, "static_layer", none);
+    costmap.addLayer(static_layer, "static_layer", static_params);
     costmap.addLayer(unmovable, "unmovable_layer", none);
     costmap.addLayer(movable, "movable_layer", none);
     costmap.addLayer(action, "action_cost_layer", none);

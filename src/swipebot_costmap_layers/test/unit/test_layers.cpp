@@ -220,6 +220,50 @@ TEST(StaticLayer, RayTracingClearsAnObstacleThatLeft)
   EXPECT_EQ(s.cost(5.02, 0.0), kLethalObstacle);
 }
 
+TEST(StaticLayer, TracksTheSpaceNoSensorHasLookedAt)
+{
+  // A corridor 2 m wide, closed 5 m ahead, a box 2 m ahead; the 270-degree LIDAR is blind behind the robot.
+  synthetic::Scene scene;
+  scene.boxes = { wall(-4.0, 1.0, 6.0, 1.1), wall(-4.0, -1.1, 6.0, -1.0), wall(5.01, -1.0, 5.1, 1.0),
+                  wall(2.0, -0.2, 2.4, 0.2) };
+  test::Stack tracking(CostmapParams(), MapParamReader({ { "track_unknown_space", "true" } }));
+  tracking.scan(scene);
+  tracking.costmap.update();
+  EXPECT_EQ(tracking.cost(1.0, 0.0), kFreeSpace);        // crossed by rays
+  EXPECT_EQ(tracking.cost(5.02, 0.8), kLethalObstacle);  // a return
+  EXPECT_EQ(tracking.cost(-0.1, 0.1), kFreeSpace);       // under the robot
+  EXPECT_EQ(tracking.cost(-2.5, 0.0), kNoInformation);   // behind it, out of the field of view
+  EXPECT_EQ(tracking.cost(2.0, 2.5), kNoInformation);    // beyond the wall
+  EXPECT_EQ(tracking.cost(2.0, 1.45), kNoInformation);   // beyond it within its inflation: not made known by it
+  EXPECT_EQ(tracking.cost(2.0, 1.2), kInscribedInflatedObstacle);   // within the robot's radius of its face: inscribed
+  EXPECT_EQ(tracking.cost(3.5, 0.0), kNoInformation);               // in the box's shadow
+  EXPECT_LT(tracking.cost(3.5, 0.65), kInscribedInflatedObstacle);  // beside the shadow: known (inflated by the wall)
+  EXPECT_EQ(tracking.static_layer->grid()->cost(40, 200), kNoInformation);  // (-3.0, 0.0) in /costmap/static
+  // Turned round, the robot has looked behind it: what it saw stays known.
+  scene.robot_yaw = M_PI;
+  tracking.scan(scene);
+  tracking.costmap.update();
+  EXPECT_EQ(tracking.cost(-2.5, 0.0), kFreeSpace);
+  EXPECT_LT(tracking.cost(3.5, 0.65), kInscribedInflatedObstacle);
+  EXPECT_EQ(tracking.cost(3.5, 0.0), kNoInformation);
+  tracking.costmap.clear();
+  tracking.costmap.update();
+  EXPECT_EQ(tracking.cost(-2.5, 0.0), kNoInformation);  // clear forgets what was seen
+  // The floor the camera sees is looked at too.
+  scene.robot_yaw = 0.0;
+  scene.boxes.pop_back();
+  tracking.see(scene);
+  tracking.costmap.update();
+  EXPECT_EQ(tracking.cost(2.0, 0.0), kFreeSpace);
+  EXPECT_EQ(tracking.cost(-2.5, 0.0), kNoInformation);
+  // Without the parameter (the default) space not looked at is free, as before.
+  test::Stack plain;
+  plain.scan(scene);
+  plain.costmap.update();
+  EXPECT_EQ(plain.cost(-2.5, 0.0), kFreeSpace);
+  EXPECT_EQ(plain.cost(2.0, 2.5), kFreeSpace);
+}
+
 TEST(StaticLayer, LoadsAStaticMap)
 {
   const std::string dir = ::testing::TempDir();

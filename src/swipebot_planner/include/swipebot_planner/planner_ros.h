@@ -67,6 +67,8 @@ struct NodeParams
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
   double push_outcome_distance = 3.0;     // m: a new push is looked ahead this far for a way past the object (0 = off)
   double push_outcome_step = 0.25;        // m between the pushed places looked at
+  bool push_outcome_seen_only = true;     // the look-ahead counts only ways through space the costmap has seen
+                                          //   (unknown cells blocked; none looked for while the goal is unseen)
   std::string validate() const;
 };
 

@@ -76,7 +76,8 @@ struct SearchGridParams
   double nominal_speed = 0.3;     // m/s: a push cost of t seconds is charged as t * nominal_speed metres
   double robot_radius = 0.25;     // m: an object's zone is its footprint dilated by this
   double footprint_margin = 0.1;  // m: lethal cells farther than this from a footprint stay lethal in its zone
-  bool allow_unknown = false;     // unknown cells traversable (at the highest non-lethal cost)
+  bool allow_unknown = false;     // unknown cells traversable, at unknown_cost
+  double unknown_cost = 252.0;    // the cost (0..252, costmap_2d scale) an unknown cell is priced at when allowed
   bool allow_push = true;         // false: the lethal baseline, every movable object is blocked (no zones)
   std::string validate() const;   // empty when valid, else the reason
 };
@@ -123,6 +124,17 @@ struct SearchGrid : GridGeometry
 
 /** Step factor of a costmap_2d cost (kBlocked for inscribed, lethal and -- unless allowed -- unknown). */
 float stepFactor(uint8_t cost, const SearchGridParams& params);
+
+/**
+ * True when cell c (on the grid) holds an obstacle for what moves through it -- the robot's look-ahead, a pushed
+ * object's sweep: a lethal cell, or an unknown one where the grid does not let the robot into unknown space.
+ * Inflation is not an obstacle here. Needs raw_cost.
+ */
+inline bool obstacleAt(const SearchGrid& grid, const Cell& c)
+{
+  const uint8_t raw = grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x];
+  return raw == kCostLethal || (raw == kCostUnknown && !(grid.factorAt(c) < kBlocked));
+}
 
 /**
  * Build the search grid: costs -> factors; each movable object's footprint dilated by the robot radius

@@ -391,6 +391,54 @@ TEST(PathTools, BlockedAheadIgnoresOnlyThePushedObject)
   EXPECT_EQ(nextPushTarget(grid, { { 1.85, 1.2 }, { 1.0, 1.2 } }, 0.25).object_id, 0u);
 }
 
+TEST(SearchGrid, UnknownCellsArePricedAtUnknownCostAndStopNothingWhereAllowed)
+{
+  SearchGridParams p;
+  EXPECT_EQ(stepFactor(kCostUnknown, p), kBlocked);  // default: unknown is blocked
+  p.allow_unknown = true;
+  EXPECT_FLOAT_EQ(stepFactor(kCostUnknown, p), 1.0f + 3.0f);  // at the highest non-lethal cost by default
+  p.unknown_cost = 0.0;
+  EXPECT_FLOAT_EQ(stepFactor(kCostUnknown, p), 1.0f);  // as free space
+  p.unknown_cost = 126.0;
+  EXPECT_FLOAT_EQ(stepFactor(kCostUnknown, p), 2.5f);
+  EXPECT_EQ(p.validate(), "");
+  p.unknown_cost = 253.0;
+  EXPECT_NE(p.validate(), "");
+  p.unknown_cost = -1.0;
+  EXPECT_NE(p.validate(), "");
+  // An unknown patch across the corridor 1 m ahead: it stops the robot's look-ahead and an object's sweep only
+  // where the robot may not enter unknown space.
+  CostGrid costs = corridor();
+  for (int y = 0; y < costs.height; ++y)
+  {
+    for (int x = 0; x < costs.width; ++x)
+    {
+      const double wx = costs.cellCenter(Cell{ x, y }).x();
+      if (wx > 2.5 && wx < 3.0 && costs.cost[static_cast<size_t>(y) * costs.width + x] == kCostFree)
+      {
+        costs.cost[static_cast<size_t>(y) * costs.width + x] = kCostUnknown;
+      }
+    }
+  }
+  const Path path = { { 1.5, 1.2 }, { 3.5, 1.2 } };
+  const MovableObject b = box(5, 1.8, 1.0, 2.2, 1.4, 4.0);
+  SearchGridParams allowed;
+  allowed.allow_unknown = true;
+  allowed.unknown_cost = 0.0;
+  const SearchGrid blocked_grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  const SearchGrid allowed_grid = buildSearchGrid(costs, {}, {}, allowed);
+  EXPECT_TRUE(blockedAhead(blocked_grid, path, 0, 1.5, 0));
+  EXPECT_FALSE(blockedAhead(allowed_grid, path, 0, 1.5, 0));
+  EXPECT_FALSE(sweepClear(blocked_grid, b.footprint, Eigen::Vector2d(1.0, 0.0), 0.6, 0.1));
+  EXPECT_TRUE(sweepClear(allowed_grid, b.footprint, Eigen::Vector2d(1.0, 0.0), 0.6, 0.1));
+  AStarPlanner planner{ AStarParams() };
+  EXPECT_EQ(planner.plan(blocked_grid, Eigen::Vector2d(1.0, 1.2), Eigen::Vector2d(4.0, 1.2)).status,
+            PlanStatus::kNoPath);
+  planner.invalidate();
+  EXPECT_EQ(planner.plan(allowed_grid, Eigen::Vector2d(1.0, 1.2), Eigen::Vector2d(4.0, 1.2)).status,
+            PlanStatus::kSuccess);
+}
+
 TEST(SearchGrid, LethalBaselineBlocksMovableObjects)
 {
   // A box across the whole corridor: pushable it is the way through; with allow_push false there is none.

@@ -113,6 +113,38 @@ TEST(PushOutcome, AWayRoundThroughAnotherObjectIsNoWayWithoutPushing)
   EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner)) << "the second box not movable: no way at all";
 }
 
+TEST(PushOutcome, AWayThroughSpaceNeverSeenIsNoneWhenTheLookAheadBlocksUnknownCells)
+{
+  // random:62 (session 16): the way round a pushed box left the corridor through a stretch of wall the LIDAR had
+  // not seen. Here the inner wall above the lane is unknown from x = 0.8 on: the robot has never looked there.
+  const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  PlanningWorld world = lane(false, b);
+  for (int y = 0; y < world.costs.height; ++y)
+  {
+    for (int x = 0; x < world.costs.width; ++x)
+    {
+      const Eigen::Vector2d p = world.costs.cellCenter(Cell{ x, y });
+      if (p.x() > 0.8 && p.x() < 3.8 && p.y() > 0.95 && p.y() < 2.25 && distanceToPolygon(p, b.footprint) > 0.25)
+      {
+        world.costs.cost[static_cast<size_t>(y) * world.costs.width + x] = kCostUnknown;
+      }
+    }
+  }
+  AStarPlanner planner{ AStarParams() };
+  world.params.allow_unknown = true;  // as the plan sees it: unknown space may be explored ...
+  world.params.unknown_cost = 0.0;
+  EXPECT_TRUE(wayAround(world, 1, kRobot, kGoal, &planner, 0.1, true)) << "over the unseen wall";
+  const PushOutcome seen_anything = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);
+  ASSERT_TRUE(seen_anything.clears());
+  EXPECT_LE(seen_anything.clears_at, 0.5) << "the way over the unseen wall opens at once";
+  world.params.allow_unknown = false;  // ... but a way the look-ahead counts is one through space seen
+  planner.invalidate();
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner, 0.1, true));
+  const PushOutcome seen_only = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);
+  ASSERT_TRUE(seen_only.clears());
+  EXPECT_GE(seen_only.clears_at, 2.0) << "only once the box is out of the lane, as with the wall seen";
+}
+
 TEST(PushOutcome, AGrownFootprintMovesARectanglesFacesOut)
 {
   const std::vector<Eigen::Vector2d> grown = grownFootprint(box(1, 0.0, 0.0, 1.0, 0.5, 0.0).footprint, 0.1);
