@@ -68,8 +68,9 @@ push_outcome_step: 0.25         #   m: at each step (up to where it would run in
                                 #   pushed), else pushed as planned. Pushed as far as its way opens, it is set aside too
                                 #   (if the costmap then agrees) (0 = off)
 push_outcome_seen_only: true    # the look-ahead counts only ways through space the costmap has seen (its unknown cells
-                                #   blocked): a way round out through a wall the LIDAR never saw is none; while the goal
-                                #   itself is unseen the push goes as planned and is looked at again at its next push
+                                #   blocked, except those a tracked object hides from the robot): a way round out
+                                #   through a wall the LIDAR never saw is none; while the goal is unseen even so, the
+                                #   push goes as planned and is looked at again at its next push
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

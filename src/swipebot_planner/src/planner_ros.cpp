@@ -749,12 +749,13 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     return true;
   }
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-  Cell goal_cell;
-  if (n.push_outcome_seen_only && costs_ && costs_->worldToCell(goal, &goal_cell) &&
-      costs_->at(goal_cell) == kCostUnknown)
+  // What the objects hide is not known to be blocked (the goal is often behind the one to be pushed): the look-ahead
+  // sees their shadows free, the rest of the unseen space blocked (push_outcome_seen_only).
+  const PlanningWorld view = world_.unveiled(robot, &goal, config_.astar.goal_escape_radius);
+  if (n.push_outcome_seen_only && view.unseen(goal))
   {
-    ROS_DEBUG("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
-              id);
+    ROS_INFO("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
+             id);
     return true;  // no way through seen space can reach it yet: push as planned, not released
   }
   const ros::WallTime started = ros::WallTime::now();
@@ -768,7 +769,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   std::string tried;
   for (;;)  // the face chosen, then the others within 90 degrees of the crossing
   {
-    const PushOutcome outcome = pushOutcome(world_, id, candidate, robot, goal, &outcome_planner_, params);
+    const PushOutcome outcome = pushOutcome(view, id, candidate, robot, goal, &outcome_planner_, params);
     if (outcome.clears())
     {
       if (const swipebot_msgs::SemanticObject* o = findObject(id))
@@ -803,7 +804,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
-  if (wayAround(world_, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
+  if (wayAround(view, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
     set_aside_.insert(id);
@@ -1033,7 +1034,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         // the pushed object's old cells clear late) and the plan round it pushes nothing else (random:57 went on to
         // push another object into a jam); else look again one step on.
         const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-        if (wayAround(world_, o->id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
+        if (wayAround(world_.unveiled(robot, &goal, config_.astar.goal_escape_radius), o->id, robot, goal,
+                      &outcome_planner_, PushOutcomeParams().clearance, true))
         {
           ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
                    (centroid - opens->second.from).dot(opens->second.direction));

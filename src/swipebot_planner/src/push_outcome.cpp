@@ -30,6 +30,111 @@ const MovableObject* PlanningWorld::find(uint32_t id) const
   return it == movable.end() ? nullptr : &*it;
 }
 
+namespace
+{
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/** True when segments p0-p1 and q0-q1 cross (touching counts). */
+bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+                   const Eigen::Vector2d& q1)
+{
+  const Eigen::Vector2d r = p1 - p0, t = q1 - q0;
+  const double d1 = cross(r, q0 - p0), d2 = cross(r, q1 - p0), d3 = cross(t, p0 - q0), d4 = cross(t, p1 - q0);
+  return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
+}
+}  // namespace
+
+namespace
+{
+/** Frees the unknown cells of costs that footprint hides from viewpoint (outside it). */
+void unveil(CostGrid* costs, const std::vector<Eigen::Vector2d>& fp, const Eigen::Vector2d& viewpoint)
+{
+  if (fp.size() < 3 || distanceToPolygon(viewpoint, fp) == 0.0)
+  {
+    return;
+  }
+  // The angular span the footprint covers seen from the viewpoint, relative to the direction to its first vertex (a
+  // convex footprint the viewpoint is outside of spans less than half a turn).
+  const Eigen::Vector2d ref = fp[0] - viewpoint;
+  double lo = 0.0, hi = 0.0;
+  for (const Eigen::Vector2d& v : fp)
+  {
+    const Eigen::Vector2d d = v - viewpoint;
+    const double a = std::atan2(cross(ref, d), ref.dot(d));
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  for (int y = 0; y < costs->height; ++y)
+  {
+    for (int x = 0; x < costs->width; ++x)
+    {
+      uint8_t& c = costs->cost[static_cast<size_t>(y) * costs->width + x];
+      if (c != kCostUnknown)
+      {
+        continue;
+      }
+      const Eigen::Vector2d p = costs->cellCenter(Cell{ x, y });
+      const Eigen::Vector2d d = p - viewpoint;
+      const double a = std::atan2(cross(ref, d), ref.dot(d));
+      if (a < lo || a > hi)
+      {
+        continue;
+      }
+      for (size_t i = 0, j = fp.size() - 1; i < fp.size(); j = i++)
+      {
+        if (segmentsCross(viewpoint, p, fp[j], fp[i]))
+        {
+          c = kCostFree;
+          break;
+        }
+      }
+    }
+  }
+}
+}  // namespace
+
+PlanningWorld PlanningWorld::unveiled(const Eigen::Vector2d& viewpoint, const Eigen::Vector2d* goal,
+                                      double goal_radius) const
+{
+  PlanningWorld out = *this;
+  for (const auto* list : { &movable, &blocked, &heavy })
+  {
+    for (const MovableObject& o : *list)
+    {
+      unveil(&out.costs, o.footprint, viewpoint);
+    }
+  }
+  if (goal && goal_radius > 0.0)
+  {
+    const int r = static_cast<int>(std::ceil(goal_radius / costs.resolution));
+    Cell g;
+    if (costs.worldToCell(*goal, &g))
+    {
+      for (int y = std::max(0, g.y - r); y <= std::min(costs.height - 1, g.y + r); ++y)
+      {
+        for (int x = std::max(0, g.x - r); x <= std::min(costs.width - 1, g.x + r); ++x)
+        {
+          uint8_t& c = out.costs.cost[static_cast<size_t>(y) * costs.width + x];
+          if (c == kCostUnknown && (costs.cellCenter(Cell{ x, y }) - *goal).norm() <= goal_radius)
+          {
+            c = kCostFree;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+bool PlanningWorld::unseen(const Eigen::Vector2d& p) const
+{
+  Cell c;
+  return costs.worldToCell(p, &c) && costs.at(c) == kCostUnknown;
+}
+
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance)
 {
   const size_t n = footprint.size();

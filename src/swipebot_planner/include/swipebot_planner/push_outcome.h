@@ -42,6 +42,18 @@ struct PlanningWorld
    *  set aside. */
   SearchGrid withObjectBlocked(uint32_t id, double grow = 0.0) const;
   const MovableObject* find(uint32_t id) const;
+  /**
+   * This world with the unknown cells a tracked object (movable, blocked or heavy) hides from viewpoint free (its
+   * shadow: the segment from viewpoint to the cell's centre crosses the footprint): what an object hides is not known
+   * to be blocked, and it comes into view as the object moves or the robot goes round it. Other unknown cells (beyond
+   * walls, behind the robot, behind unexplained LIDAR obstacles) stay unknown. An object whose footprint holds the
+   * viewpoint hides nothing. With goal, the unknown cells within goal_radius of it are free too: the goal's
+   * neighbourhood is where the robot is sent (a cell there can lie in the thin shadow of a trolley's leg).
+   */
+  PlanningWorld unveiled(const Eigen::Vector2d& viewpoint, const Eigen::Vector2d* goal = nullptr,
+                         double goal_radius = 0.0) const;
+  /** True when p is on the grid in an unknown cell. */
+  bool unseen(const Eigen::Vector2d& p) const;
 };
 
 struct PushOutcome

@@ -145,6 +145,55 @@ TEST(PushOutcome, AWayThroughSpaceNeverSeenIsNoneWhenTheLookAheadBlocksUnknownCe
   EXPECT_GE(seen_only.clears_at, 2.0) << "only once the box is out of the lane, as with the wall seen";
 }
 
+TEST(PushOutcome, WhatAnObjectHidesIsUnveiledForTheLookAheadAndNothingElse)
+{
+  // The box fills the lane; everything beyond x = 2.45 is unknown, as the costmap has it when the robot lines up
+  // behind the box at the lane's start (random:61, 62, 94, 97 in session 16: the goal cell unknown every time), and so
+  // is the lane's end behind the robot (x < 0.3), which the LIDAR does not see.
+  const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  PlanningWorld world = lane(false, b);
+  for (int y = 0; y < world.costs.height; ++y)
+  {
+    for (int x = 0; x < world.costs.width; ++x)
+    {
+      uint8_t& c = world.costs.cost[static_cast<size_t>(y) * world.costs.width + x];
+      const double px = world.costs.cellCenter(Cell{ x, y }).x();
+      if ((px > 2.45 || px < 0.3) && c == kCostFree)
+      {
+        c = kCostUnknown;
+      }
+    }
+  }
+  world.params.allow_unknown = false;  // the look-ahead's grids
+  const PlanningWorld view = world.unveiled(kRobot);
+  EXPECT_TRUE(world.unseen(Eigen::Vector2d(3.0, 0.75)));
+  EXPECT_FALSE(view.unseen(Eigen::Vector2d(3.0, 0.75))) << "right behind the box: in its shadow";
+  EXPECT_FALSE(view.unseen(kGoal)) << "the goal, hidden by the box";
+  EXPECT_FALSE(view.unseen(Eigen::Vector2d(5.0, 2.0))) << "the open corridor beyond, within the box's span";
+  EXPECT_TRUE(view.unseen(Eigen::Vector2d(0.2, 0.75))) << "behind the robot: not hidden by the box";
+  EXPECT_TRUE(world.unveiled(Eigen::Vector2d(2.0, 0.75)).unseen(Eigen::Vector2d(3.0, 0.75))) << "seen from inside";
+  const Eigen::Vector2d near_goal(6.3, 0.75);
+  EXPECT_TRUE(world.unveiled(Eigen::Vector2d(2.0, 0.75)).unseen(near_goal));
+  EXPECT_FALSE(world.unveiled(Eigen::Vector2d(2.0, 0.75), &kGoal, 0.25).unseen(near_goal))
+      << "the goal's neighbourhood";
+  EXPECT_TRUE(world.unveiled(Eigen::Vector2d(2.0, 0.75), &kGoal, 0.25).unseen(Eigen::Vector2d(6.0, 0.75)));
+  PlanningWorld nothing = world;
+  nothing.movable.clear();
+  EXPECT_TRUE(nothing.unveiled(kRobot).unseen(Eigen::Vector2d(3.0, 0.75))) << "no object: nothing unveiled";
+  // A second object, out of the lane beyond the corridor's widening, hides its own shadow (blocked ones too).
+  nothing.blocked = { box(2, 4.2, 1.6, 4.6, 1.9, 3.0) };
+  EXPECT_TRUE(nothing.unseen(Eigen::Vector2d(5.5, 1.9)));
+  EXPECT_FALSE(nothing.unveiled(kRobot).unseen(Eigen::Vector2d(5.5, 1.9)));
+  EXPECT_TRUE(nothing.unveiled(kRobot).unseen(Eigen::Vector2d(3.0, 0.75)));
+  AStarPlanner planner{ AStarParams() };
+  EXPECT_FALSE(pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner).clears()) << "the goal unknown";
+  const PushOutcome out = pushOutcome(view, 1, kAlong, kRobot, kGoal, &planner);
+  ASSERT_TRUE(out.clears());
+  EXPECT_GE(out.clears_at, 2.0) << "once the box is out of the lane, as with everything seen";
+  EXPECT_LE(out.clears_at, 3.0);
+  EXPECT_FALSE(wayAround(view, 1, kRobot, kGoal, &planner, 0.1, true)) << "the box fills the lane";
+}
+
 TEST(PushOutcome, AGrownFootprintMovesARectanglesFacesOut)
 {
   const std::vector<Eigen::Vector2d> grown = grownFootprint(box(1, 0.0, 0.0, 1.0, 0.5, 0.0).footprint, 0.1);
