@@ -68,9 +68,11 @@ push_outcome_step: 0.25         #   m: at each step (up to where it would run in
                                 #   pushed), else pushed as planned. Pushed as far as its way opens, it is set aside too
                                 #   (if the costmap then agrees) (0 = off)
 push_outcome_seen_only: true    # the look-ahead counts only ways through space the costmap has seen (its unknown cells
-                                #   blocked, except those a tracked object hides from the robot): a way round out
-                                #   through a wall the LIDAR never saw is none; while the goal is unseen even so, the
-                                #   push goes as planned and is looked at again at its next push
+                                #   blocked): a way round out through a wall the LIDAR never saw is none; while the goal
+                                #   is unseen the push goes as planned and is looked at again at its next push
+push_outcome_unveil: false      # true: the look-ahead also takes what tracked objects hide from the robot and the
+                                #   goal's neighbourhood (goal_escape_radius) as free; measured on corridors 50-99:
+                                #   36 of 50 against 38 of 50 without (session 16), so off
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

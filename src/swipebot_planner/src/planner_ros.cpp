@@ -116,6 +116,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
+  get("push_outcome_unveil", n.push_outcome_unveil);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -741,6 +742,11 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   path_ = std::move(aligned);
 }
 
+PlanningWorld PlannerRos::lookAheadWorld(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) const
+{
+  return config_.node.push_outcome_unveil ? world_.unveiled(robot, &goal, config_.astar.goal_escape_radius) : world_;
+}
+
 bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction)
 {
   const NodeParams& n = config_.node;
@@ -751,7 +757,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
   // What the objects hide is not known to be blocked (the goal is often behind the one to be pushed): the look-ahead
   // sees their shadows free, the rest of the unseen space blocked (push_outcome_seen_only).
-  const PlanningWorld view = world_.unveiled(robot, &goal, config_.astar.goal_escape_radius);
+  const PlanningWorld view = lookAheadWorld(robot, goal);
   if (n.push_outcome_seen_only && view.unseen(goal))
   {
     ROS_INFO("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
@@ -1034,8 +1040,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         // the pushed object's old cells clear late) and the plan round it pushes nothing else (random:57 went on to
         // push another object into a jam); else look again one step on.
         const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-        if (wayAround(world_.unveiled(robot, &goal, config_.astar.goal_escape_radius), o->id, robot, goal,
-                      &outcome_planner_, PushOutcomeParams().clearance, true))
+        if (wayAround(lookAheadWorld(robot, goal), o->id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance,
+                      true))
         {
           ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
                    (centroid - opens->second.from).dot(opens->second.direction));

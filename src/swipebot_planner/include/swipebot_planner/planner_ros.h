@@ -69,6 +69,7 @@ struct NodeParams
   double push_outcome_step = 0.25;        // m between the pushed places looked at
   bool push_outcome_seen_only = true;     // the look-ahead counts only ways through space the costmap has seen
                                           //   (unknown cells blocked; none looked for while the goal is unseen)
+  bool push_outcome_unveil = false;       // ... except what tracked objects hide and the goal's neighbourhood
   std::string validate() const;
 };
 
@@ -151,6 +152,9 @@ private:
    * so that the replan goes round it) and the result is false; otherwise it is pushed as planned and not looked at
    * again for this goal.
    */
+  /** The look-ahead's world: world_, with push_outcome_unveil what tracked objects hide from robot and goal's
+   *  neighbourhood free (PlanningWorld::unveiled). */
+  PlanningWorld lookAheadWorld(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) const;
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
