@@ -115,16 +115,12 @@ void StaticLayer::consumeScans()
 
 void StaticLayer::markUnseenUnknown(const WorldModel& world)
 {
-  // The camera's floor and the robot's disc are looked at too (free_epoch: proven free at some update).
-  const bool camera = world.free_epoch.size() == seen_.size();
-  if (world.robot_valid)
-  {
-    rasterizePolygon(grid_, Polygon{ world.robot }, world.robot_radius,
-                     [&](int i, int j) { seen_[grid_.index(i, j)] = 1; });
-  }
+  // The camera's floor and the robot's disc are looked at too: free_epoch holds both (proven free at some update;
+  // SemanticCostmap::setRobotPose marks the disc there).
+  const bool evidence = world.free_epoch.size() == seen_.size();
   for (std::size_t k = 0; k < seen_.size(); ++k)
   {
-    if (camera && world.free_epoch[k] != 0)
+    if (evidence && world.free_epoch[k] != 0)
     {
       seen_[k] = 1;
     }
