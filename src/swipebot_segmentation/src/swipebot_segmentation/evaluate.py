@@ -4,11 +4,16 @@ The labels are those the node publishes (:class:`~swipebot_segmentation.inferenc
 inference at the model's input size, nearest-neighbour back to the image's size); the CE uses the
 log-softmax bilinearly resized to the image's size. Prints the paper's Table I form, writes
 ``metrics.json`` and ``confusion_matrix.png`` (rows = ground truth, normalised per row).
+
+The IoU is also given over the pixels with a depth return only: the node drops zero depth from
+``/segmentation/points``, so a label where the camera has no return (a surface nearer than its
+minimum range fills the frame while the robot pushes an object) never reaches the costmap.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import shlex
@@ -48,24 +53,58 @@ def get_args_parser(add_help=True):
     return p
 
 
+@dataclasses.dataclass
+class Evaluation:
+    """What :func:`evaluate_model` measured."""
+
+    confmat: ConfusionMatrix  # every labelled pixel
+    ce: ClassCrossEntropy
+    seconds_per_image: float  # predict (inference + resize back)
+    # The labelled pixels with a depth return (depth > 0): the only ones the node turns into points of
+    # /segmentation/points (zero depth is dropped), so the ones the costmap sees. None without depth.
+    confmat_with_depth: ConfusionMatrix | None = None
+
+
 @torch.inference_mode()
-def evaluate_model(segmenter: Segmenter, samples, num_classes: int, progress=True):
-    """``samples``: iterable of (rgb, labels) or (rgb, labels, depth). Returns (ConfusionMatrix,
-    ClassCrossEntropy, seconds/image)."""
+def evaluate_model(segmenter: Segmenter, samples, num_classes: int, progress=True) -> Evaluation:
+    """``samples``: iterable of (rgb, labels) or (rgb, labels, depth_m); depth (None allowed) feeds an
+    ``rgbd`` model and, for any model, the figures over the pixels with a depth return."""
     confmat = ConfusionMatrix(num_classes)
+    with_depth = None
     ce = ClassCrossEntropy(num_classes)
     n, seconds = 0, 0.0
-    for rgb, labels, *depth in tqdm(samples, desc="evaluate", disable=not progress):
+    for rgb, labels, *rest in tqdm(samples, desc="evaluate", disable=not progress):
+        depth = rest[0] if rest else None
         t0 = time.perf_counter()
-        logits = segmenter.logits(rgb, depth[0] if depth else None)
+        logits = segmenter.logits(rgb, depth if segmenter.uses_depth else None)
         pred, _conf = segmenter.labels_from_logits(logits, rgb.shape[:2])
         seconds += time.perf_counter() - t0
         n += 1
         target = torch.from_numpy(labels.astype(np.int64))
-        confmat.update(target.flatten(), torch.from_numpy(pred.astype(np.int64)).flatten())
+        predicted = torch.from_numpy(pred.astype(np.int64))
+        confmat.update(target.flatten(), predicted.flatten())
+        if depth is not None:
+            returned = torch.from_numpy(np.asarray(depth > 0))
+            with_depth = with_depth or ConfusionMatrix(num_classes)
+            with_depth.update(target[returned], predicted[returned])
         logits = nnf.interpolate(logits, size=labels.shape, mode="bilinear", align_corners=False)
         ce.update(logits.cpu(), target[None])
-    return confmat, ce, seconds / max(n, 1)
+    return Evaluation(confmat, ce, seconds / max(n, 1), with_depth)
+
+
+def iou_table(class_names, iou, ce=None):
+    """Per-class IoU % (and CE) as a Markdown table, without the paper's columns."""
+    lines = [
+        "| class | IoU % |" + (" CE |" if ce is not None else ""),
+        "|---|---|" + ("---|" if ce is not None else ""),
+    ]
+    for c, name in enumerate(class_names):
+        if name:
+            row = "| %s | %s |" % (name, "%.1f" % (100 * iou[c]) if np.isfinite(iou[c]) else "n/a")
+            if ce is not None:
+                row += " %s |" % ("%.3f" % ce[c] if np.isfinite(ce[c]) else "n/a")
+            lines.append(row)
+    return "\n".join(lines)
 
 
 def table(class_names, iou, ce, arch):
@@ -131,14 +170,15 @@ def main(argv=None):
             if args.max_images:
                 ids = ids[: args.max_images]
             for sid in ids:
-                yield read_sample(root, sid, depth=segmenter.uses_depth)
+                yield read_sample(root, sid, depth=True)
 
     count = sum(min(len(read_split(r, args.split)), args.max_images or 10**9) for r in args.data)
     if count == 0:
         print("no images in split %r of %s" % (args.split, args.data), file=sys.stderr)
         return 1
-    confmat, ce, sec = evaluate_model(segmenter, samples(), classes.num_classes, not args.no_progress)
-    cm = confmat.numpy()
+    ev = evaluate_model(segmenter, samples(), classes.num_classes, not args.no_progress)
+    ce, sec = ev.ce, ev.seconds_per_image
+    cm = ev.confmat.numpy()
     iou = iou_from_confusion(cm)
     ce_c = ce.per_class()
     present = [c for c, n in enumerate(class_names) if n and np.isfinite(iou[c])]
@@ -152,6 +192,29 @@ def main(argv=None):
         "mIoU %.1f %%, pixel accuracy %.1f %%, mean CE %.4f, %.1f ms/image (predict)"
         % (100 * np.mean(iou[present]), 100 * pixel_accuracy(cm), ce.mean(), 1e3 * sec)
     )
+    depth_figures = {}
+    if ev.confmat_with_depth is not None:
+        cm_d = ev.confmat_with_depth.numpy()
+        iou_d = iou_from_confusion(cm_d)
+        present_d = [c for c, n in enumerate(class_names) if n and np.isfinite(iou_d[c])]
+        fraction = float(cm_d.sum() / max(cm.sum(), 1))
+        print(
+            "Over the %.1f %% of the labelled pixels with a depth return (the only ones the node projects into "
+            "/segmentation/points):" % (100 * fraction)
+        )
+        print(iou_table(class_names, iou_d))
+        print("mIoU %.1f %%, pixel accuracy %.1f %%" % (100 * np.mean(iou_d[present_d]), 100 * pixel_accuracy(cm_d)))
+        depth_figures = {
+            "with_depth": {
+                "pixel_fraction": fraction,
+                "iou": {
+                    n: (float(iou_d[c]) if np.isfinite(iou_d[c]) else None) for c, n in enumerate(class_names) if n
+                },
+                "miou": float(np.mean(iou_d[present_d])) if present_d else None,
+                "pixel_accuracy": pixel_accuracy(cm_d),
+                "confusion_matrix": cm_d.tolist(),
+            }
+        }
     result = {
         "command": command,
         "model": os.path.abspath(args.model),
@@ -169,6 +232,7 @@ def main(argv=None):
         "mean_ce": ce.mean(),
         "confusion_matrix": cm.tolist(),
         "predict_ms_per_image": 1e3 * sec,
+        **depth_figures,
     }
     out = args.output_dir or os.path.join(os.path.dirname(os.path.abspath(args.model)), "eval_" + args.split)
     os.makedirs(out, exist_ok=True)

@@ -45,6 +45,15 @@ def get_args_parser():
         help="scenes: this fraction of the object views are close-ups, the robot up to 0.35 m off the object "
         "(lining up behind it, pushing it); 0 = the renders of earlier versions",
     )
+    p.add_argument(
+        "--view-weights",
+        type=view_weights_arg,
+        default=None,
+        metavar="KIND=W[,KIND=W...]",
+        help="scenes: the object a view looks at is drawn with probability proportional to its kind's weight "
+        "(kinds not named weigh 1), e.g. food_trolley=3,oil_barrel=3; default: uniform, the renders of earlier "
+        "versions",
+    )
     p.add_argument("--cutouts", default=None, help="composite: folder <class_name>/*.png RGBA (default: render)")
     p.add_argument("--backgrounds", default=None, help="composite: folder of background images (default: render)")
     p.add_argument("--cutouts-per-class", type=int, default=40, help="composite: renders per class")
@@ -53,6 +62,21 @@ def get_args_parser():
     p.add_argument("--max-objects", type=int, default=7)
     p.add_argument("--no-progress", action="store_true")
     return p
+
+
+def view_weights_arg(text: str) -> dict[str, float]:
+    """``KIND=W[,KIND=W...]`` -> {kind: weight} (argparse type; a clear error for a malformed list)."""
+    weights = {}
+    for item in text.split(","):
+        kind, sep, value = item.partition("=")
+        try:
+            weights[kind.strip()] = float(value) if sep else float("nan")
+        except ValueError:
+            weights[kind.strip()] = float("nan")
+    try:
+        return synth.check_view_weights(weights)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError("%s (expected KIND=W[,KIND=W...])" % exc) from exc
 
 
 def split_of(index: int, val_frac: float, test: bool) -> str:
@@ -83,7 +107,13 @@ def main(argv=None):
     if args.generator == "scenes":
         seeds = set()
         renders = synth.render_scenes(
-            args.count, args.seed, size, args.views_per_scene, progress, close_fraction=args.close_views
+            args.count,
+            args.seed,
+            size,
+            args.views_per_scene,
+            progress,
+            close_fraction=args.close_views,
+            view_weights=args.view_weights,
         )
         for i, (scene_seed, rgb, depth, labels) in enumerate(renders):
             seeds.add(scene_seed)
@@ -91,6 +121,8 @@ def main(argv=None):
         writer.manifest["scene_seeds"] = [min(seeds), max(seeds)]
         writer.manifest["views_per_scene"] = args.views_per_scene
         writer.manifest["close_views"] = args.close_views
+        if args.view_weights is not None:
+            writer.manifest["view_weights"] = args.view_weights
     else:
         if args.cutouts:
             cutouts = synth.load_cutouts(args.cutouts, classes)

@@ -259,8 +259,40 @@ def _close_pose(rng, obj, corridor_half_width, robot_radius, max_gap=0.35, yaw_n
     return None
 
 
+def check_view_weights(view_weights: dict[str, float] | None) -> dict[str, float] | None:
+    """``view_weights`` checked: known object kinds, finite weights >= 0 (ValueError otherwise)."""
+    from swipebot_sim.scenario import OBJECT_KINDS
+
+    if view_weights is None:
+        return None
+    for kind, w in view_weights.items():
+        if kind not in OBJECT_KINDS:
+            raise ValueError("view weight for unknown object kind %r (kinds: %s)" % (kind, ", ".join(OBJECT_KINDS)))
+        if not (math.isfinite(w) and w >= 0.0):
+            raise ValueError("view weight of %s must be a finite number >= 0, got %r" % (kind, w))
+    return dict(view_weights)
+
+
+def _view_target(rng: np.random.Generator, objects, weights: dict[str, float] | None) -> int:
+    """Index of the object a view looks at: uniform (one integer draw, as earlier versions) without
+    weights, else proportional to the kind's weight (uniform when every weight in the scene is 0)."""
+    if weights is None:
+        return int(rng.integers(0, len(objects)))
+    w = np.array([weights.get(o.kind, 1.0) for o in objects], dtype=np.float64)
+    if w.sum() <= 0.0:
+        w = np.ones_like(w)
+    return int(rng.choice(len(objects), p=w / w.sum()))
+
+
 def render_scenes(
-    n: int, seed: int, size=(320, 240), views_per_scene: int = 8, progress=True, empty=False, close_fraction=0.0
+    n: int,
+    seed: int,
+    size=(320, 240),
+    views_per_scene: int = 8,
+    progress=True,
+    empty=False,
+    close_fraction=0.0,
+    view_weights: dict[str, float] | None = None,
 ):
     """Yield ``(scene_seed, rgb, depth_m, labels)`` robot-camera renders, deterministic by ``seed``.
 
@@ -269,9 +301,14 @@ def render_scenes(
     random free pose). ``empty`` removes the objects: backgrounds for the compositor.
     ``close_fraction`` of the object views are close-ups instead (``_close_pose``: the robot up to
     0.35 m off the object's surface, as while pushing it); 0 gives the renders of earlier versions.
+    ``view_weights`` (object kind -> weight, default 1 for a kind not named) draws the object a view
+    looks at with probability proportional to its kind's weight instead of uniformly: more views of
+    the kinds the network confuses (food trolleys, the oil barrels it calls trash cans). None gives
+    the renders of earlier versions.
     """
     if not 0.0 <= close_fraction <= 1.0:
         raise ValueError(f"close_fraction must be in [0, 1], got {close_fraction}")
+    weights = check_view_weights(view_weights)
     from swipebot_sim.robot import RobotParams
     from swipebot_sim.scenario import random_scenario
 
@@ -291,7 +328,7 @@ def render_scenes(
             for _view in range(min(views_per_scene, n - made)):
                 world.randomize_appearance(int(rng.integers(0, 2**31 - 1)))
                 if sc.objects and rng.random() > 0.1:
-                    obj = sc.objects[int(rng.integers(0, len(sc.objects)))]
+                    obj = sc.objects[_view_target(rng, sc.objects, weights)]
                     # No draw at close_fraction 0: the renders of earlier versions, byte for byte.
                     close = None
                     if close_fraction and rng.random() < close_fraction:

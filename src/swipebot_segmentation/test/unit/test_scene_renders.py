@@ -62,3 +62,48 @@ def test_close_views_are_close_and_zero_keeps_the_earlier_renders():
 def test_a_close_fraction_outside_zero_to_one_is_refused():
     with pytest.raises(ValueError, match="close_fraction"):
         next(render_scenes(1, seed=0, progress=False, close_fraction=1.5))
+
+
+def test_view_weights_pick_the_object_a_view_looks_at_by_its_kind():
+    from swipebot_segmentation.synth import _view_target
+    from swipebot_sim.scenario import OBJECT_KINDS, random_scenario
+
+    objects = next(sc.objects for sc in map(random_scenario, range(50)) if len({o.kind for o in sc.objects}) >= 3)
+    # No weights: the one integer draw of earlier versions, so their renders stay byte for byte.
+    a, b = np.random.default_rng(5), np.random.default_rng(5)
+    assert [_view_target(a, objects, None) for _ in range(20)] == [int(b.integers(0, len(objects))) for _ in range(20)]
+    only = objects[0].kind
+    weights = {k: (1.0 if k == only else 0.0) for k in OBJECT_KINDS}
+    rng = np.random.default_rng(1)
+    assert {objects[_view_target(rng, objects, weights)].kind for _ in range(50)} == {only}
+    # All weights 0 in a scene: uniform, not a division by zero.
+    picked = {_view_target(rng, objects, dict.fromkeys(OBJECT_KINDS, 0.0)) for _ in range(200)}
+    assert picked == set(range(len(objects)))
+
+
+def test_weighted_views_show_the_weighted_kind():
+    from swipebot_sim.scenario import OBJECT_KINDS, random_scenario
+
+    seed = next(s for s in range(100) if any(o.kind == "trash_can" for o in random_scenario(s).objects))
+    weights = {k: (1.0 if k == "trash_can" else 0.0) for k in OBJECT_KINDS}
+    views = list(
+        render_scenes(
+            6, seed=seed, size=(80, 60), views_per_scene=6, progress=False, close_fraction=1.0, view_weights=weights
+        )
+    )
+    trash_can = 2  # semantic_classes.yaml
+    showing = sum(float((lab == trash_can).mean()) > 0.1 for _, _, _, lab in views)
+    assert showing >= 4, showing  # 1 view in 10 is at a random pose
+
+
+def test_malformed_view_weights_are_refused_with_the_reason():
+    import argparse
+
+    from swipebot_segmentation.generate_data import view_weights_arg
+
+    assert view_weights_arg("food_trolley=3, oil_barrel=2.5") == {"food_trolley": 3.0, "oil_barrel": 2.5}
+    for text, reason in (("sofa=2", "unknown object kind"), ("box=-1", ">= 0"), ("box", ">= 0"), ("box=x", ">= 0")):
+        with pytest.raises(argparse.ArgumentTypeError, match=reason):
+            view_weights_arg(text)
+    with pytest.raises(ValueError, match="unknown object kind"):
+        next(render_scenes(1, seed=0, progress=False, view_weights={"sofa": 1.0}))

@@ -68,3 +68,41 @@ def test_train_resume_and_evaluate(tmp_path):
     assert metrics["images"] == 1 and set(metrics["iou"]) == set(NAMES)
     assert np.array(metrics["confusion_matrix"]).sum() == 32 * 48
     assert os.path.exists(os.path.join(ev, "confusion_matrix.png"))
+    # Depth 1.25 m everywhere: the figures over the pixels with a depth return are the same.
+    assert metrics["with_depth"]["pixel_fraction"] == 1.0
+    assert metrics["with_depth"]["confusion_matrix"] == metrics["confusion_matrix"]
+
+
+class _FixedSegmenter:
+    """Duck-typed Segmenter that labels every pixel 1 (logits at the image's size)."""
+
+    uses_depth = False
+
+    def logits(self, rgb, depth=None):
+        import torch
+
+        out = torch.zeros(1, 5, *rgb.shape[:2])
+        out[:, 1] = 1.0
+        return out
+
+    @staticmethod
+    def labels_from_logits(logits, out_hw):
+        return logits.argmax(1)[0].numpy().astype(np.uint8), None
+
+
+def test_the_figures_with_depth_count_only_the_pixels_with_a_depth_return():
+    labels = np.zeros((4, 6), np.uint8)
+    labels[:, 3:] = 1  # right half box, left half background; everything predicted box
+    depth = np.full(labels.shape, 1.5, np.float32)
+    depth[:, :2] = 0.0  # two columns of background with no return
+    ev = evaluate.evaluate_model(_FixedSegmenter(), [(np.zeros((4, 6, 3), np.uint8), labels, depth)], 5, False)
+    np.testing.assert_array_equal(ev.confmat.numpy()[:2, :2], [[0, 12], [0, 12]])
+    np.testing.assert_array_equal(ev.confmat_with_depth.numpy()[:2, :2], [[0, 4], [0, 12]])
+    assert ev.confmat_with_depth.iou()[1] == 12 / 16 and ev.confmat.iou()[1] == 0.5
+    # Without depth there are no such figures.
+    assert (
+        evaluate.evaluate_model(
+            _FixedSegmenter(), [(np.zeros((4, 6, 3), np.uint8), labels)], 5, False
+        ).confmat_with_depth
+        is None
+    )
