@@ -1,7 +1,8 @@
 """``evaluate``: batch runs of bringup, one process (and one loopback master) per run.
 
 For each scenario of the suite, each seed, each perception mode and each planner
-(SwipeBot, plus the lethal baseline with --baseline lethal) it runs
+(SwipeBot, plus the lethal baseline with --baseline lethal, or the baseline alone with
+--baseline lethal-only) it runs
 ``bringup --out DIR/runs/<run>`` headless on a free port, reads the run.json it
 writes, and writes DIR/runs.csv, DIR/runs.json, DIR/summary.md and DIR/summary.json.
 """
@@ -31,7 +32,7 @@ EXPECTED_FAILURES = {  # scenario: why its correct outcome is a clear failure
 
 def runs_for(args) -> list[dict]:
     runs = []
-    planners = ["none"] + (["lethal"] if args.baseline == "lethal" else [])
+    planners = {"none": ["none"], "lethal": ["none", "lethal"], "lethal-only": ["lethal"]}[args.baseline]
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         scenarios = ["random:%d" % seed] if args.suite == "random" else SUITES[args.suite]
         for scenario in scenarios:
@@ -107,7 +108,13 @@ def main(argv=None) -> int:
     parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--out", required=True, help="output folder")
     parser.add_argument("--perception", nargs="+", choices=["oracle", "cnn"], default=["oracle"])
-    parser.add_argument("--baseline", choices=["none", "lethal"], default="none", help="lethal: also run the baseline")
+    parser.add_argument(
+        "--baseline",
+        choices=["none", "lethal", "lethal-only"],
+        default="none",
+        help="lethal: also run the baseline (every obstacle lethal) on each scenario; lethal-only: the baseline alone "
+        "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
+    )
     parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds per run")
     args = parser.parse_args(argv)
     if args.seeds < 1:

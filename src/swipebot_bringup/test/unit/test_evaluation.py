@@ -162,3 +162,24 @@ def test_a_run_that_dies_unrecorded_is_not_read_from_an_earlier_batch(tmp_path, 
     m = batch.run_one(run, str(tmp_path), 10.0)
     assert not m.success
     assert "code 3" in m.reason
+
+
+def test_the_baseline_runs_beside_swipebot_or_alone():
+    import argparse
+
+    from swipebot_bringup import batch
+
+    def planners(baseline):
+        args = argparse.Namespace(suite="random", seeds=2, first_seed=50, perception=["oracle"], baseline=baseline)
+        return [(r["scenario"], r["baseline"], r["name"]) for r in batch.runs_for(args)]
+
+    assert planners("none") == [
+        ("random:50", "none", "random_50-oracle-s50"),
+        ("random:51", "none", "random_51-oracle-s51"),
+    ]
+    assert [b for _, b, _ in planners("lethal")] == ["none", "lethal", "none", "lethal"]
+    # Alone, the baseline's runs keep their names, so they pair with a SwipeBot batch of the same corridors.
+    assert planners("lethal-only") == [
+        ("random:50", "lethal", "random_50-oracle-s50-lethal"),
+        ("random:51", "lethal", "random_51-oracle-s51-lethal"),
+    ]
