@@ -4,7 +4,9 @@ For each scenario of the suite, each seed, each perception mode and each planner
 (SwipeBot, plus the lethal baseline with --baseline lethal, or the baseline alone with
 --baseline lethal-only) it runs
 ``bringup --out DIR/runs/<run>`` headless on a free port, reads the run.json it
-writes, and writes DIR/runs.csv, DIR/runs.json, DIR/summary.md and DIR/summary.json.
+writes, and writes DIR/runs.csv, DIR/runs.json, DIR/summary.md and DIR/summary.json. A batch stopped
+with Ctrl-C or SIGTERM stops its current run cleanly, writes them for the runs it finished (the summary
+headed "stopped after N of M runs") and exits 130.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ import os
 import signal
 import subprocess
 import sys
+from collections.abc import Sequence
 
 from swipebot_bringup import evaluation as ev
 
@@ -125,28 +128,44 @@ def main(argv=None) -> int:
     os.makedirs(args.out, exist_ok=True)
     rows: list[ev.RunMetrics] = []
     plan = runs_for(args)
+    stopped = False
     with tqdm(plan, desc="evaluate", unit="run", file=sys.stdout) as bar:
-        for run in bar:
-            bar.set_postfix_str(run["name"])
-            rows.append(run_one(run, args.out, args.timeout))
-            ok = sum(r.success for r in rows)
-            bar.set_postfix_str("%s · %d/%d ok" % (run["name"], ok, len(rows)))
+        try:
+            for run in bar:
+                bar.set_postfix_str(run["name"])
+                rows.append(run_one(run, args.out, args.timeout))
+                ok = sum(r.success for r in rows)
+                bar.set_postfix_str("%s · %d/%d ok" % (run["name"], ok, len(rows)))
+        except KeyboardInterrupt:  # Ctrl-C / SIGTERM: the current run was stopped; keep what the others measured
+            stopped = True
+    note = "stopped after %d of %d runs" % (len(rows), len(plan)) if stopped else ""
+    if rows:
+        write_outputs(args.out, rows, note)
+    if stopped:
+        print("evaluate: %s" % note, file=sys.stderr)
+        return 130
+    return 0
+
+
+def write_outputs(out: str, rows: Sequence[ev.RunMetrics], note: str = "") -> str:
+    """runs.csv, runs.json, summary.json and summary.md of the runs in out; note (a stopped batch) heads the
+    summary. Returns the summary table."""
     fields = [f.name for f in dataclasses.fields(ev.RunMetrics)]
-    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+    with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields)
         writer.writeheader()
         for r in rows:
             writer.writerow(dataclasses.asdict(r))
-    with open(os.path.join(args.out, "runs.json"), "w") as f:
+    with open(os.path.join(out, "runs.json"), "w") as f:
         json.dump([dataclasses.asdict(r) for r in rows], f, indent=1)
     summary = ev.summarize(rows)
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
+    with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
-    table = ev.markdown_table(summary)
+    table = ("**Batch %s.**\n\n" % note if note else "") + ev.markdown_table(summary)
     for name in sorted({s["scenario"] for s in summary} & EXPECTED_FAILURES.keys()):
         table += "\n`%s` %s: its correct outcome is a clear failure (success 0 %%).\n" % (name, EXPECTED_FAILURES[name])
-    with open(os.path.join(args.out, "summary.md"), "w") as f:
+    with open(os.path.join(out, "summary.md"), "w") as f:
         f.write(table)
     print(table)
-    print("evaluate: %s/{runs.csv,runs.json,summary.md}; one trajectory PNG per run in %s/runs/" % (args.out, args.out))
-    return 0
+    print("evaluate: %s/{runs.csv,runs.json,summary.md}; one trajectory PNG per run in %s/runs/" % (out, out))
+    return table

@@ -183,3 +183,24 @@ def test_the_baseline_runs_beside_swipebot_or_alone():
         ("random:50", "lethal", "random_50-oracle-s50-lethal"),
         ("random:51", "lethal", "random_51-oracle-s51-lethal"),
     ]
+
+
+def test_a_stopped_batch_keeps_the_runs_it_finished(tmp_path, monkeypatch):
+    import json
+
+    from swipebot_bringup import batch
+
+    finished = []
+
+    def run_one(run, out_dir, timeout):
+        if finished:
+            raise KeyboardInterrupt  # Ctrl-C during the second run
+        finished.append(run["name"])
+        return ev.metrics(record(scenario=run["scenario"], seed=run["seed"]))
+
+    monkeypatch.setattr(batch, "run_one", run_one)
+    monkeypatch.setattr(batch, "stop_on_sigterm", lambda: None)
+    rc = batch.main(["--suite", "paper", "--seeds", "1", "--out", str(tmp_path)])
+    assert rc == 130
+    assert [r["scenario"] for r in json.loads((tmp_path / "runs.json").read_text())] == ["paper_1"]
+    assert (tmp_path / "summary.md").read_text().startswith("**Batch stopped after 1 of 2 runs.**")
