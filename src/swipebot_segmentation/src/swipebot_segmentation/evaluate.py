@@ -85,25 +85,20 @@ def evaluate_model(segmenter: Segmenter, samples, num_classes: int, progress=Tru
         confmat.update(target.flatten(), predicted.flatten())
         if depth is not None:
             returned = torch.from_numpy(np.asarray(depth > 0))
-            with_depth = with_depth or ConfusionMatrix(num_classes)
+            if with_depth is None:
+                with_depth = ConfusionMatrix(num_classes)
             with_depth.update(target[returned], predicted[returned])
         logits = nnf.interpolate(logits, size=labels.shape, mode="bilinear", align_corners=False)
         ce.update(logits.cpu(), target[None])
     return Evaluation(confmat, ce, seconds / max(n, 1), with_depth)
 
 
-def iou_table(class_names, iou, ce=None):
-    """Per-class IoU % (and CE) as a Markdown table, without the paper's columns."""
-    lines = [
-        "| class | IoU % |" + (" CE |" if ce is not None else ""),
-        "|---|---|" + ("---|" if ce is not None else ""),
-    ]
+def iou_table(class_names, iou):
+    """Per-class IoU % as a Markdown table, without the paper's columns."""
+    lines = ["| class | IoU % |", "|---|---|"]
     for c, name in enumerate(class_names):
         if name:
-            row = "| %s | %s |" % (name, "%.1f" % (100 * iou[c]) if np.isfinite(iou[c]) else "n/a")
-            if ce is not None:
-                row += " %s |" % ("%.3f" % ce[c] if np.isfinite(ce[c]) else "n/a")
-            lines.append(row)
+            lines.append("| %s | %s |" % (name, "%.1f" % (100 * iou[c]) if np.isfinite(iou[c]) else "n/a"))
     return "\n".join(lines)
 
 
@@ -193,8 +188,10 @@ def main(argv=None):
         % (100 * np.mean(iou[present]), 100 * pixel_accuracy(cm), ce.mean(), 1e3 * sec)
     )
     depth_figures = {}
-    if ev.confmat_with_depth is not None:
-        cm_d = ev.confmat_with_depth.numpy()
+    cm_d = ev.confmat_with_depth.numpy() if ev.confmat_with_depth is not None else np.zeros_like(cm)
+    if cm_d.sum() == 0:
+        print("No labelled pixel has a depth return: no figures over the pixels with depth.")
+    else:
         iou_d = iou_from_confusion(cm_d)
         present_d = [c for c, n in enumerate(class_names) if n and np.isfinite(iou_d[c])]
         fraction = float(cm_d.sum() / max(cm.sum(), 1))
