@@ -45,10 +45,7 @@ bool segmentsCross(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
   const double d1 = cross(r, q0 - p0), d2 = cross(r, q1 - p0), d3 = cross(t, p0 - q0), d4 = cross(t, p1 - q0);
   return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
 }
-}  // namespace
 
-namespace
-{
 /** Frees the unknown cells of costs that footprint hides from viewpoint (outside it). */
 void unveil(CostGrid* costs, const std::vector<Eigen::Vector2d>& fp, const Eigen::Vector2d& viewpoint)
 {

@@ -143,6 +143,9 @@ private:
   /** Pushing object with the robot facing heading (unit): its footprint swept push_sweep_distance on comes nearer
    *  than push_goal_clearance to the goal point, and nearer than it is now. */
   bool pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
+  /** The look-ahead's world: world_, with push_outcome_unveil what tracked objects hide from robot and goal's
+   *  neighbourhood free (PlanningWorld::unveiled). */
+  PlanningWorld lookAheadWorld(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) const;
   /**
    * A new push of object id along *direction, with the robot at robot: does some push of up to push_outcome_distance
    * open a way past it to the goal (pushOutcome)? If not, the other faces within 90 degrees of the crossing are looked
@@ -152,9 +155,6 @@ private:
    * so that the replan goes round it) and the result is false; otherwise it is pushed as planned and not looked at
    * again for this goal.
    */
-  /** The look-ahead's world: world_, with push_outcome_unveil what tracked objects hide from robot and goal's
-   *  neighbourhood free (PlanningWorld::unveiled). */
-  PlanningWorld lookAheadWorld(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) const;
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
