@@ -71,6 +71,9 @@ class RunRecord:
     # A failed run only: a way from where the robot stopped to the goal, pushing nothing, with MIN_CLEARANCE_M
     # to spare, in the true final world (True: the stack gave up on a passable world; False: it was blocked).
     way_open_at_end: bool | None = None
+    # A failed run only: the true final world still solvable from where the robot stopped (every object the drive
+    # can push removed): True, the stack gave up with pushes left; False, its pushes had closed every way.
+    solvable_at_end: bool | None = None
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -227,6 +230,7 @@ class RunMetrics:
     fragile_moved: int = 0
     clearance_m: float | None = None
     way_open_at_end: bool | None = None
+    solvable_at_end: bool | None = None
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -257,6 +261,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         fragile_moved=fragile_moved(record.objects_start, record.objects_end),
         clearance_m=record.clearance_m,
         way_open_at_end=record.way_open_at_end,
+        solvable_at_end=record.solvable_at_end,
     )
 
 
@@ -293,6 +298,11 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "fragile_moved": int(sum(r.fragile_moved for r in items)),
                 "mean_ins": float(np.mean([r.ins for r in items])),
                 "failed_way_open": sum(1 for r in items if not r.success and r.way_open_at_end),
+                # Failures of solvable runs whose final world was solvable still (pushes left), and those it was not.
+                "failed_still_solvable": sum(1 for r in items if r.solvable and not r.success and r.solvable_at_end),
+                "failed_made_unsolvable": sum(
+                    1 for r in items if r.solvable and not r.success and r.solvable_at_end is False
+                ),
             }
         )
     return out
@@ -302,16 +312,16 @@ def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
         " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS"
-        " | failed, way open |" % (100 * MIN_CLEARANCE_M)
+        " | failed, way open | failed solvable: still solvable / made unsolvable |" % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 14]
+    lines = [head, "|" + "---|" * 15]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -331,6 +341,8 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 s.get("fragile_moved", 0),
                 s["mean_ins"],
                 s.get("failed_way_open", 0),
+                s.get("failed_still_solvable", 0),
+                s.get("failed_made_unsolvable", 0),
             )
         )
     return "\n".join(lines) + "\n"

@@ -246,6 +246,28 @@ def way_open_at_end(scenario, classes, objects_end: dict, robot_end: tuple[float
     )
 
 
+def solvable_at_end(scenario, classes, objects_end: dict, robot_end: tuple[float, float]) -> bool:
+    """Whether the true world a failed run left behind was still solvable from where the robot stopped, by the
+    same rule as ``solvable`` (every object the drive can push removed, the rest where it ended up, fragile
+    ones with their keep-out): True means the stack gave up while pushes could still have opened a way (a
+    light object declared too heavy or jammed, a face never tried); False means its pushes had closed every
+    way (a light object pushed into the only gap or against a heavy one): the irreversible kind of failure.
+    The rule ignores where an object can be pushed to (one in a wall's corner may have nowhere to go), so True
+    is an upper bound on what more pushing could have done."""
+    footprints = {name: pose.footprint for name, pose in objects_end.items() if pose.footprint}
+    return (
+        shortest_path(
+            scenario,
+            classes,
+            max_push_force=ROBOT_PUSH_FORCE_N,
+            keep_out=True,
+            footprints=footprints,
+            start=robot_end,
+        )
+        is not None
+    )
+
+
 def shortest_path(
     scenario,
     classes,
@@ -541,9 +563,9 @@ class Bringup:
         reason = "" if success else "%s: %s" % (GoalStatus.to_string(state), text or "no reason given")
         record = self._record(recorder, success, reason, elapsed if success else None, wall_start, classes)
         if not success and record.trajectory:
-            record.way_open_at_end = way_open_at_end(
-                self.scenario, classes, record.objects_end, (record.trajectory[-1][1], record.trajectory[-1][2])
-            )
+            robot_end = (record.trajectory[-1][1], record.trajectory[-1][2])
+            record.way_open_at_end = way_open_at_end(self.scenario, classes, record.objects_end, robot_end)
+            record.solvable_at_end = solvable_at_end(self.scenario, classes, record.objects_end, robot_end)
         if before is not None and after is not None:
             record.motion_after_end_m = math.hypot(after[1] - before[1], after[2] - before[2])
         return record

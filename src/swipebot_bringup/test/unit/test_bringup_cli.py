@@ -7,6 +7,7 @@ from swipebot_bringup.launcher import (
     costmap_geometry,
     node_overrides,
     shortest_path,
+    solvable_at_end,
     solvable_clearance,
     way_open_at_end,
 )
@@ -135,6 +136,38 @@ def test_a_way_open_at_the_end_is_judged_where_the_objects_and_the_robot_ended_u
     assert way_open_at_end(sc, classes, end(square(2.0, 0.0, 0.2, 0.65)), (3.0, 0.0)), "the robot got past it"
     walled = Scenario("walled", sc.robot_start, sc.goal, (box,), sc.corridor, walls=(Wall(1.0, 0.0, 1.6, 1.5708),))
     assert not way_open_at_end(walled, classes, end(square(2.0, 0.55, 0.2, 0.2)), (0.0, 0.0))
+
+
+def test_solvable_at_the_end_removes_what_the_drive_can_push_from_the_final_world():
+    # The 1.8 m corridor, its way closed at the end by a light box turned across it: still solvable (the drive can
+    # push it); a heavy box there (more than the drive's 70 N of sliding friction) has closed the way; a light one
+    # pressed against a heavy one across the corridor leaves the heavy one closing it; a fragile vase left in the
+    # middle closes it by its keep-out.
+    from swipebot_bringup import evaluation as ev
+    from swipebot_msgs.semantic_classes import load_semantic_classes
+    from swipebot_sim.scenario import Corridor, ObjectSpec, Pose2D, Scenario
+
+    classes = load_semantic_classes()
+
+    def square(x, y, hx, hy):
+        return [(x - hx, y - hy), (x + hx, y - hy), (x + hx, y + hy), (x - hx, y + hy)]
+
+    def at_end(*objects, robot=(0.0, 0.0)):
+        specs = tuple(o for o, _ in objects)
+        sc = Scenario("w", Pose2D(0.0, 0.0, 0.0), Pose2D(4.0, 0.0, 0.0), specs, Corridor(6.0, 1.8))
+        end = {o.name: ev.ObjectPose(o.name, o.kind, 2.0, 0.0, mass=o.mass, footprint=fp) for o, fp in objects}
+        return solvable_at_end(sc, classes, end, robot)
+
+    light = ObjectSpec("light", "box", (0.4, 0.4, 0.4), 3.0, Pose2D(2.0, 0.0, 0.0))
+    heavy = ObjectSpec("heavy", "box", (0.4, 0.4, 0.4), 150.0, Pose2D(2.0, 0.0, 0.0))
+    vase = ObjectSpec("vase", "glass_vase", (0.4, 0.4, 0.4), 3.0, Pose2D(2.0, 0.0, 0.0))  # 0.2 m + 0.3 m keep-out
+    across = square(2.0, 0.0, 0.2, 0.65)
+    assert at_end((light, across))
+    assert not at_end((heavy, across))
+    assert at_end((heavy, square(2.0, 0.55, 0.2, 0.2))), "the heavy box at the wall"
+    assert not at_end((light, across), (heavy, square(2.5, 0.0, 0.2, 0.65)))
+    assert not at_end((vase, square(2.0, 0.0, 0.2, 0.2)))
+    assert at_end((heavy, across), robot=(3.0, 0.0)), "the robot got past it"
 
 
 def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, monkeypatch):

@@ -114,8 +114,22 @@ def test_summary_and_table():
     ]
     s = ev.summarize(failed)[0]
     assert s["failed_way_open"] == 1
-    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 |")
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 | 0 / 0 |")
     assert ev.RunRecord.from_dict(record(success=False, way_open_at_end=True).to_dict()).way_open_at_end is True
+    # Failures of solvable runs split by whether the world they left was still solvable; an unsolvable run's
+    # failure, a success and a failure not judged (None) count in neither.
+    split = [
+        ev.metrics(record(success=False, solvable=True, solvable_at_end=True)),
+        ev.metrics(record(seed=1, success=False, solvable=True, solvable_at_end=False)),
+        ev.metrics(record(seed=2, success=False, solvable=True, solvable_at_end=False)),
+        ev.metrics(record(seed=3, success=False, solvable=False, solvable_at_end=False)),
+        ev.metrics(record(seed=4, success=False, solvable=True)),
+        ev.metrics(record(seed=5, solvable=True)),
+    ]
+    s = ev.summarize(split)[0]
+    assert (s["failed_still_solvable"], s["failed_made_unsolvable"]) == (1, 2)
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 / 2 |")
+    assert ev.RunRecord.from_dict(record(success=False, solvable_at_end=False).to_dict()).solvable_at_end is False
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
