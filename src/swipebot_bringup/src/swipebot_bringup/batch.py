@@ -22,6 +22,7 @@ import sys
 from collections.abc import Sequence
 
 from swipebot_bringup import evaluation as ev
+from swipebot_bringup.options import parse_param
 
 SUITES = {
     "paper": ["paper_1", "paper_2"],
@@ -72,13 +73,15 @@ def stop_on_sigterm() -> None:
     signal.signal(signal.SIGTERM, signal.default_int_handler)
 
 
-def run_one(run: dict, out_dir: str, timeout: float) -> ev.RunMetrics:
+def run_one(run: dict, out_dir: str, timeout: float, params: Sequence[str] = ()) -> ev.RunMetrics:
     run_dir = os.path.join(out_dir, "runs", run["name"])
     cmd = [
         "rosrun", "swipebot_bringup", "bringup",
         "--scenario", run["scenario"], "--seed", str(run["seed"]), "--perception", run["perception"],
         "--baseline", run["baseline"], "--port", "0", "--timeout", str(timeout), "--out", run_dir,
     ]  # fmt: skip
+    for text in params:
+        cmd += ["--param", text]
     os.makedirs(run_dir, exist_ok=True)
     record_path = os.path.join(run_dir, "run.json")
     if os.path.exists(record_path):
@@ -119,9 +122,22 @@ def main(argv=None) -> int:
         "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
     )
     parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds per run")
+    parser.add_argument(
+        "--param",
+        dest="params",
+        action="append",
+        default=[],
+        metavar="NODE/KEY=VALUE",
+        help="passed to every run's bringup (repeatable): a node's parameter over its YAML file",
+    )
     args = parser.parse_args(argv)
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")
+    for text in args.params:
+        try:
+            parse_param(text)
+        except ValueError as exc:
+            parser.error(str(exc))
     stop_on_sigterm()
     from tqdm import tqdm
 
@@ -133,7 +149,7 @@ def main(argv=None) -> int:
         try:
             for run in bar:
                 bar.set_postfix_str(run["name"])
-                rows.append(run_one(run, args.out, args.timeout))
+                rows.append(run_one(run, args.out, args.timeout, args.params))
                 ok = sum(r.success for r in rows)
                 bar.set_postfix_str("%s · %d/%d ok" % (run["name"], ok, len(rows)))
         except KeyboardInterrupt:  # Ctrl-C / SIGTERM: the current run was stopped; keep what the others measured

@@ -22,7 +22,7 @@ import time
 import rospkg
 
 from swipebot_bringup import evaluation as ev
-from swipebot_bringup.options import BringupOptions
+from swipebot_bringup.options import BringupOptions, parse_param
 from swipebot_bringup.supervisor import ChildDied, Supervisor
 
 EXIT_SUCCESS, EXIT_GOAL_FAILED, EXIT_BAD_INPUT, EXIT_CHILD_DIED, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
@@ -80,8 +80,8 @@ def costmap_geometry(scenario, resolution: float = 0.05, margin: float = 1.0) ->
 
 
 def node_overrides(opts: BringupOptions, scenario) -> dict[str, dict]:
-    """This run's parameters on top of each node's YAML file."""
-    return {
+    """This run's parameters on top of each node's YAML file, the user's --param last."""
+    overrides = {
         "sim_node": {
             "scenario": opts.scenario,
             "seed": opts.seed,
@@ -94,6 +94,10 @@ def node_overrides(opts: BringupOptions, scenario) -> dict[str, dict]:
         "costmap_node": costmap_geometry(scenario),
         "planner_node": {"allow_push": opts.baseline != "lethal"},
     }
+    for text in opts.params:
+        node, key, value = parse_param(text)
+        overrides[node][key] = value
+    return overrides
 
 
 class Recorder:

@@ -7,6 +7,25 @@ import dataclasses
 
 PERCEPTION = ("cnn", "oracle")
 BASELINES = ("none", "lethal")
+NODE_NAMES = ("sim_node", "segmentation_node", "costmap_node", "planner_node")
+
+
+def parse_param(text: str) -> tuple[str, str, object]:
+    """``NODE/KEY=VALUE`` (e.g. ``costmap_node/tracker/confirm_frames=1``) -> (node, key, value); the value is
+    read as YAML (``yaml.safe_load``: 1 is an int, 0.5 a float, true a bool, anything else a string), as the
+    node's parameter file would give it. ValueError naming what is wrong."""
+    import yaml
+
+    name, sep, value = text.partition("=")
+    node, _, key = name.partition("/")
+    if not sep or not key or key.endswith("/"):
+        raise ValueError("--param must be NODE/KEY=VALUE, e.g. costmap_node/tracker/confirm_frames=1, got %r" % text)
+    if node not in NODE_NAMES:
+        raise ValueError("--param %r: no node %r (one of %s)" % (text, node, ", ".join(NODE_NAMES)))
+    try:
+        return node, key, yaml.safe_load(value) if value else ""
+    except yaml.YAMLError as exc:
+        raise ValueError("--param %r: the value is not YAML (%s)" % (text, exc)) from None
 
 
 @dataclasses.dataclass
@@ -26,6 +45,8 @@ class BringupOptions:
     camera_height: int = 240
     baseline: str = "none"  # lethal: every obstacle is lethal (classic navigation)
     startup_timeout: float = 120.0  # wall seconds for every node to come up
+    # NODE/KEY=VALUE: a node's parameter set on top of its YAML file and this run's own settings (--param)
+    params: tuple[str, ...] = ()
 
     def validate(self) -> None:
         if self.perception not in PERCEPTION:
@@ -40,6 +61,8 @@ class BringupOptions:
             raise ValueError("real_time_factor must be >= 0, got %r" % self.real_time_factor)
         if self.camera_width < 16 or self.camera_height < 16:
             raise ValueError("camera size must be at least 16x16, got %dx%d" % (self.camera_width, self.camera_height))
+        for text in self.params:
+            parse_param(text)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -57,6 +80,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--real-time-factor", type=float, default=d.real_time_factor, help="1 = wall clock, 0 = max")
     parser.add_argument("--camera", default="%dx%d" % (d.camera_width, d.camera_height), help="WxH")
     parser.add_argument("--baseline", default=d.baseline, choices=BASELINES)
+    parser.add_argument(
+        "--param",
+        dest="params",
+        action="append",
+        default=[],
+        metavar="NODE/KEY=VALUE",
+        help="set a node's parameter over its YAML file (repeatable), e.g. costmap_node/tracker/confirm_frames=1",
+    )
 
 
 def from_args(args: argparse.Namespace) -> BringupOptions:
@@ -79,6 +110,7 @@ def from_args(args: argparse.Namespace) -> BringupOptions:
         camera_width=w,
         camera_height=h,
         baseline=args.baseline,
+        params=tuple(args.params),
     )
     opts.validate()
     return opts

@@ -29,7 +29,17 @@ def test_defaults_validate_and_parse():
 
 @pytest.mark.parametrize(
     "argv",
-    [["--camera", "big"], ["--timeout", "0"], ["--perception", "magic"], ["--port", "70000"]],
+    [
+        ["--camera", "big"],
+        ["--timeout", "0"],
+        ["--perception", "magic"],
+        ["--port", "70000"],
+        ["--param", "costmap_node"],
+        ["--param", "costmap_node/=1"],
+        ["--param", "costmap_node/tracker/"],
+        ["--param", "map_server/resolution=0.1"],
+        ["--param", "costmap_node/tracker/confirm_frames=[1"],
+    ],
 )
 def test_bad_options_are_refused(argv, capsys):
     with pytest.raises(SystemExit) as err:
@@ -58,6 +68,36 @@ def test_overrides_follow_the_scenario():
     x0, x1, y0, y1 = sc.extent(margin=1.0)
     assert geo["origin_x"] == pytest.approx(x0, abs=1e-3) and geo["size_x"] == pytest.approx(x1 - x0, abs=1e-3)
     assert over["costmap_node"] == geo
+
+
+def test_a_param_is_set_over_the_yaml_and_the_run_s_own_settings_with_its_yaml_type():
+    from swipebot_bringup.launcher import NODES
+    from swipebot_bringup.options import NODE_NAMES
+    from swipebot_sim.scenario import load_scenario
+
+    assert tuple(name for name, *_ in NODES) == NODE_NAMES
+    opts = parse(
+        [
+            "--baseline",
+            "lethal",
+            "--param",
+            "costmap_node/tracker/confirm_frames=1",
+            "--param",
+            "planner_node/allow_push=true",
+            "--param",
+            "planner_node/push_outcome_step=0.5",
+            "--param",
+            "sim_node/scenario_note=two words",
+        ]
+    )
+    over = node_overrides(opts, load_scenario("paper_1"))
+    assert over["costmap_node"]["tracker/confirm_frames"] == 1 and isinstance(
+        over["costmap_node"]["tracker/confirm_frames"], int
+    )
+    assert over["planner_node"]["allow_push"] is True  # the user's word over --baseline lethal's
+    assert over["planner_node"]["push_outcome_step"] == pytest.approx(0.5)
+    assert over["sim_node"]["scenario_note"] == "two words"
+    assert "origin_x" in over["costmap_node"]  # the run's own settings stay
 
 
 def test_shortest_path_exists_for_paper_1():

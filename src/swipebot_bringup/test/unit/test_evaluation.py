@@ -178,6 +178,33 @@ def test_a_run_that_dies_unrecorded_is_not_read_from_an_earlier_batch(tmp_path, 
     assert "code 3" in m.reason
 
 
+def test_evaluate_passes_each_param_to_every_run_and_refuses_a_malformed_one(tmp_path, monkeypatch, capsys):
+    from swipebot_bringup import batch
+
+    commands = []
+
+    class Records:
+        def __init__(self, cmd, **kwargs):
+            commands.append(cmd)
+
+        def wait(self, timeout=None):
+            return 1
+
+    monkeypatch.setattr(batch.subprocess, "Popen", Records)
+    run = {"name": "paper_1-oracle-s0", "scenario": "paper_1", "seed": 0, "perception": "oracle", "baseline": "none"}
+    batch.run_one(run, str(tmp_path), 10.0, ["costmap_node/tracker/confirm_frames=1", "planner_node/a=b"])
+    cmd = commands[0]
+    assert cmd[cmd.index("--param") :] == [
+        "--param",
+        "costmap_node/tracker/confirm_frames=1",
+        "--param",
+        "planner_node/a=b",
+    ]
+    with pytest.raises(SystemExit) as err:
+        batch.main(["--suite", "paper", "--out", str(tmp_path), "--param", "costmap/confirm_frames=1"])
+    assert err.value.code == 2 and "no node 'costmap'" in capsys.readouterr().err
+
+
 def test_the_baseline_runs_beside_swipebot_or_alone():
     import argparse
 
@@ -206,7 +233,7 @@ def test_a_stopped_batch_keeps_the_runs_it_finished(tmp_path, monkeypatch):
 
     finished = []
 
-    def run_one(run, out_dir, timeout):
+    def run_one(run, out_dir, timeout, params=()):
         if finished:
             raise KeyboardInterrupt  # Ctrl-C during the second run
         finished.append(run["name"])
