@@ -74,6 +74,9 @@ class RunRecord:
     # A failed run only: the true final world still solvable from where the robot stopped (every object the drive
     # can push removed): True, the stack gave up with pushes left; False, its pushes had closed every way.
     solvable_at_end: bool | None = None
+    # Distinct object ids the costmap published during the run (against len(objects_start), the true objects): the
+    # excess is perception's churn (phantoms, an object relabelled or lost and found again under a new id).
+    tracked_objects: int | None = None
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -231,6 +234,8 @@ class RunMetrics:
     clearance_m: float | None = None
     way_open_at_end: bool | None = None
     solvable_at_end: bool | None = None
+    true_objects: int = 0
+    tracked_objects: int | None = None
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -262,6 +267,8 @@ def metrics(record: RunRecord) -> RunMetrics:
         clearance_m=record.clearance_m,
         way_open_at_end=record.way_open_at_end,
         solvable_at_end=record.solvable_at_end,
+        true_objects=len(record.objects_start),
+        tracked_objects=record.tracked_objects,
     )
 
 
@@ -276,6 +283,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
         ok = [r for r in items if r.success]
         roomy = [r for r in items if r.solvable and r.clearance_m is not None and r.clearance_m >= MIN_CLEARANCE_M]
         times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
+        counted = [r for r in items if r.tracked_objects is not None and r.true_objects > 0]
         out.append(
             {
                 "scenario": scenario,
@@ -298,6 +306,10 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "fragile_moved": int(sum(r.fragile_moved for r in items)),
                 "mean_ins": float(np.mean([r.ins for r in items])),
                 "failed_way_open": sum(1 for r in items if not r.success and r.way_open_at_end),
+                # Object ids the costmap published per true object (1.0: every object one id, no phantom).
+                "tracked_per_object": (
+                    sum(r.tracked_objects for r in counted) / sum(r.true_objects for r in counted) if counted else None
+                ),
                 # Failures of solvable runs whose final world was solvable still (pushes left), and those it was not.
                 "failed_still_solvable": sum(1 for r in items if r.solvable and not r.success and r.solvable_at_end),
                 "failed_made_unsolvable": sum(
@@ -312,16 +324,17 @@ def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
         " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS"
-        " | failed, way open | failed solvable: still solvable / made unsolvable |" % (100 * MIN_CLEARANCE_M)
+        " | failed, way open | failed solvable: still solvable / made unsolvable | object ids per object |"
+        % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 15]
+    lines = [head, "|" + "---|" * 16]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -343,6 +356,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 s.get("failed_way_open", 0),
                 s.get("failed_still_solvable", 0),
                 s.get("failed_made_unsolvable", 0),
+                fmt(s.get("tracked_per_object"), "%.2f"),
             )
         )
     return "\n".join(lines) + "\n"

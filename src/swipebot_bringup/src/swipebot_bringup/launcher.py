@@ -120,6 +120,7 @@ class Recorder:
         self.last_objects = None
         self.costmap = None
         self.cost_objects = None
+        self.tracked_ids: set[int] = set()  # every object id /costmap/objects published (phantoms, relabels)
         self.clouds = 0
         self.states: list[str] = []
         self.feedback: list[str] = []
@@ -173,6 +174,8 @@ class Recorder:
 
     def _on_cost_objects(self, msg):
         self.cost_objects = msg
+        with self.lock:
+            self.tracked_ids.update(o.id for o in msg.objects)
 
     def _on_state(self, msg):
         with self.lock:
@@ -603,6 +606,7 @@ class Bringup:
                 clearance_m=self._reference_paths(classes)[2],
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
+                tracked_objects=len(recorder.tracked_ids),
             )
 
     def _shutdown(self) -> None:

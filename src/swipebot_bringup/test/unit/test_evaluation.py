@@ -114,7 +114,7 @@ def test_summary_and_table():
     ]
     s = ev.summarize(failed)[0]
     assert s["failed_way_open"] == 1
-    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 | 0 / 0 |")
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 | 0 / 0 | — |")
     assert ev.RunRecord.from_dict(record(success=False, way_open_at_end=True).to_dict()).way_open_at_end is True
     # Failures of solvable runs split by whether the world they left was still solvable; an unsolvable run's
     # failure, a success and a failure not judged (None) count in neither.
@@ -128,8 +128,15 @@ def test_summary_and_table():
     ]
     s = ev.summarize(split)[0]
     assert (s["failed_still_solvable"], s["failed_made_unsolvable"]) == (1, 2)
-    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 / 2 |")
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| 1 / 2 | — |")
     assert ev.RunRecord.from_dict(record(success=False, solvable_at_end=False).to_dict()).solvable_at_end is False
+    # Object ids per true object: the costmap's churn, over the runs that counted them.
+    ids = [ev.metrics(record(tracked_objects=t)) for t in (2, 5, None)]
+    s = ev.summarize(ids)[0]
+    n = len(record().objects_start)
+    assert n > 0 and s["tracked_per_object"] == pytest.approx(7 / (2 * n))
+    assert ev.markdown_table([s]).splitlines()[2].endswith("| %.2f |" % (7 / (2 * n)))
+    assert ev.RunRecord.from_dict(record(tracked_objects=5).to_dict()).tracked_objects == 5
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
