@@ -60,6 +60,13 @@ tracker:
   # (part_ratio 0 = off). A real object beside another lies outside its hull.
   part_ratio: 0.34
   part_gap: 0.07                # m
+  # Track confirmation: a cluster no tracked object takes is a candidate (invisible to the layers and
+  # the planner) until a cluster of its class has been seen there in confirm_frames frames, each within
+  # confirm_window of the one before. A network's mislabel of one or two frames (a patch of wall or
+  # floor called "box") then never becomes an object, nor replaces a tracked one of another class
+  # (1 = an object at first sight).
+  confirm_frames: 3
+  confirm_window: 1.0           # s
 
 # Layers, in update order (costmap_2d's plugins list); each reads ~<name>/<key>.
 plugins:

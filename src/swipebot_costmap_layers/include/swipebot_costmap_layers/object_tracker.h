@@ -30,6 +30,10 @@ struct TrackerParams
   double part_ratio{ 0.34 };         ///< a cluster with fewer than this fraction of the voxels of the
   double part_gap{ 0.07 };           ///< clusters of one other class within part_gap (m) of it, its centroid
                                      ///< inside their joint hull, is a mislabelled part of that object
+  int confirm_frames{ 3 };           ///< a new object is tracked once a cluster of its class has been seen there in
+  double confirm_window{ 1.0 };      ///< this many frames, each within confirm_window (s) of the one before (a
+                                     ///< candidate); 1 = at first sight. A network's one-frame mislabel (a patch of
+                                     ///< wall called "box") then never becomes an object, nor replaces one
   void validate() const;
 };
 
@@ -72,6 +76,12 @@ public:
 
   bool setState(WorldModel& world, std::uint32_t id, std::uint8_t state, std::string& message) const;
   void clear(WorldModel& world);
+  /// Candidates: clusters that matched no tracked object, seen fewer than confirm_frames times (not in
+  /// WorldModel: no layer, planner or display sees them). Their id is 0.
+  const std::vector<TrackedObject>& candidates() const
+  {
+    return candidates_;
+  }
 
   /// Joins each cluster that is a mislabelled part of an object of another class (see part_ratio)
   /// to it: objects do not interpenetrate, a segmentation network's labels do (a patch of a box
@@ -97,8 +107,14 @@ private:
   /// objects of similar size, or two that do not fit one object's size, stay two.
   bool isPieceOf(const TrackedObject& a, const TrackedObject& b) const;
   double freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
+  /// For each cluster flagged in `unmatched` (no tracked object took it): true when it confirms a new object
+  /// (confirm_frames reached, its candidate then removed; times_seen[c] = the candidate's count). The other
+  /// unmatched clusters update or start candidates; candidates not seen within confirm_window are dropped.
+  std::vector<bool> confirm(const std::vector<Cluster>& clusters, const std::vector<bool>& unmatched, double stamp_s,
+                            std::vector<int>& times_seen);
 
   TrackerParams params_;
+  std::vector<TrackedObject> candidates_;
   const swipebot_msgs::SemanticClasses* classes_{ nullptr };
   std::uint32_t next_id_{ 1 };
 };

@@ -34,6 +34,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameters part_ratio must be in [0, 1), part_gap >= 0");
   }
+  if (confirm_frames < 1 || !(confirm_window > 0.0))
+  {
+    throw std::invalid_argument("tracker parameters confirm_frames must be >= 1, confirm_window > 0");
+  }
 }
 
 void ObjectTracker::configure(const TrackerParams& params, const swipebot_msgs::SemanticClasses& classes)
@@ -394,8 +398,17 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     ++obj.times_seen;
     refresh(obj);
   }
+  // A cluster no tracked object took is a candidate until it has been seen confirm_frames times: only a
+  // confirmed one becomes an object, or replaces one of another class.
+  std::vector<bool> unmatched(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+  {
+    unmatched[c] = match_of_cluster[c] == kUnmatched;
+  }
+  std::vector<int> times_seen;
+  const std::vector<bool> confirmed = confirm(clusters, unmatched, stamp_s, times_seen);
   // Unseen objects stay (out of view is not gone) unless their cells are proven free, or a new
-  // observation of another class now covers them (a relabelled object).
+  // (confirmed) observation of another class now covers them (a relabelled object).
   for (std::size_t o = 0; o < objects.size(); ++o)
   {
     if (object_matched[o])
@@ -409,7 +422,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     }
     for (std::size_t c = 0; c < clusters.size(); ++c)
     {
-      if (match_of_cluster[c] == kUnmatched && clusters[c].hull.size() >= 3 &&
+      if (confirmed[c] && clusters[c].hull.size() >= 3 &&
           pointInPolygon(clusters[c].hull, objects[o].centroid.x, objects[o].centroid.y))
       {
         remove[o] = true;
@@ -428,7 +441,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
   }
   for (std::size_t c = 0; c < clusters.size(); ++c)
   {
-    if (match_of_cluster[c] != kUnmatched)
+    if (!confirmed[c])
     {
       continue;
     }
@@ -438,7 +451,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     obj.observed = clusters[c].hull;
     obj.footprint = obj.observed;
     obj.last_seen_s = stamp_s;
-    obj.times_seen = 1;
+    obj.times_seen = times_seen[c];
     refresh(obj);
     kept.push_back(std::move(obj));
   }
@@ -450,6 +463,77 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     world.resetFreeEvidence(world.free_epoch.size());
     world.epoch = 1;
   }
+}
+
+std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, const std::vector<bool>& unmatched,
+                                         double stamp_s, std::vector<int>& times_seen)
+{
+  std::vector<bool> confirmed(clusters.size(), false);
+  times_seen.assign(clusters.size(), 1);
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [&](const TrackedObject& k)
+                                   { return stamp_s - k.last_seen_s > params_.confirm_window; }),
+                    candidates_.end());
+  // Each unmatched cluster takes the candidate of its class it overlaps, else the nearest within match_distance
+  // (greedy, as tracked objects are matched); a candidate takes one cluster per frame.
+  std::vector<bool> taken(candidates_.size(), false);
+  std::vector<TrackedObject> started;
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+  {
+    if (!unmatched[c])
+    {
+      continue;
+    }
+    const Cluster& cl = clusters[c];
+    int best = -1;
+    double best_d = params_.match_distance;
+    bool best_overlap = false;
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+    {
+      if (taken[k] || candidates_[k].class_id != cl.class_id)
+      {
+        continue;
+      }
+      const double d = std::hypot(cl.centroid.x - candidates_[k].centroid.x, cl.centroid.y - candidates_[k].centroid.y);
+      const bool overlap = convexPolygonsOverlap(cl.hull, candidates_[k].observed);
+      if ((overlap && (!best_overlap || d < best_d)) || (!best_overlap && d <= best_d))
+      {
+        best = static_cast<int>(k);
+        best_d = d;
+        best_overlap = overlap;
+      }
+    }
+    TrackedObject* k = nullptr;
+    if (best >= 0)
+    {
+      taken[best] = true;
+      k = &candidates_[best];
+      ++k->times_seen;
+    }
+    else
+    {
+      started.emplace_back();
+      k = &started.back();
+      k->class_id = cl.class_id;
+      k->times_seen = 1;
+    }
+    k->observed = cl.hull;
+    k->footprint = cl.hull;
+    k->centroid = cl.centroid;
+    k->last_seen_s = stamp_s;
+    times_seen[c] = k->times_seen;
+    confirmed[c] = k->times_seen >= params_.confirm_frames;
+    if (confirmed[c])
+    {
+      k->times_seen = -1;  // promoted: no longer a candidate
+    }
+  }
+  candidates_.insert(candidates_.end(), std::make_move_iterator(started.begin()),
+                     std::make_move_iterator(started.end()));
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [](const TrackedObject& k) { return k.times_seen < 0; }),
+                    candidates_.end());
+  return confirmed;
 }
 
 bool ObjectTracker::isPieceOf(const TrackedObject& a, const TrackedObject& b) const
@@ -736,6 +820,7 @@ bool ObjectTracker::setState(WorldModel& world, std::uint32_t id, std::uint8_t s
 void ObjectTracker::clear(WorldModel& world)
 {
   world.objects.clear();
+  candidates_.clear();
 }
 
 }  // namespace swipebot_costmap_layers

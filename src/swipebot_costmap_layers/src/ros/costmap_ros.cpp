@@ -82,6 +82,8 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   t.lidar_post_reach = p.param("tracker/lidar_post_reach", t.lidar_post_reach);
   t.part_ratio = p.param("tracker/part_ratio", t.part_ratio);
   t.part_gap = p.param("tracker/part_gap", t.part_gap);
+  t.confirm_frames = p.param("tracker/confirm_frames", t.confirm_frames);
+  t.confirm_window = p.param("tracker/confirm_window", t.confirm_window);
   c.validate();
   return c;
 }

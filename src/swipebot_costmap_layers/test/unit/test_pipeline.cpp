@@ -412,16 +412,25 @@ Cluster rectCluster(double x0, double y0, double x1, double y1, std::uint8_t cla
 }
 
 /// The tracker alone on a 10 m x 10 m grid, fed hand-made clusters.
+/// first_sight: confirm_frames 1 (each cluster no object takes is an object at once), for the tests of what
+/// happens to objects once tracked.
+TrackerParams firstSight()
+{
+  TrackerParams p;
+  p.confirm_frames = 1;
+  return p;
+}
+
 struct TrackerOnly
 {
-  TrackerOnly()
+  explicit TrackerOnly(const TrackerParams& params = firstSight())
   {
-    tracker.configure(TrackerParams(), classes);
+    tracker.configure(params, classes);
     lc.resizeMap(200, 200, 0.05, -5.0, -5.0);
   }
-  void update(const std::vector<Cluster>& clusters)
+  void update(const std::vector<Cluster>& clusters, double dt = 0.1)
   {
-    stamp += 0.1;
+    stamp += dt;
     tracker.update(clusters, stamp, lc.master(), lc.world());
   }
   std::vector<TrackedObject>& objects()
@@ -435,6 +444,81 @@ struct TrackerOnly
   double stamp = 0.0;
 };
 }  // namespace
+
+TEST(Tracker, AClusterBecomesAnObjectOnlyOnceSeenConfirmFramesTimes)
+{
+  // The shipped default: three frames, each within confirm_window (1 s) of the one before.
+  TrackerParams params;
+  ASSERT_EQ(params.confirm_frames, 3);
+  TrackerOnly t(params);
+  const Cluster box = rectCluster(2.2, -0.3, 2.6, 0.3);
+  t.update({ box });
+  EXPECT_TRUE(t.objects().empty());
+  ASSERT_EQ(t.tracker.candidates().size(), 1u);
+  t.update({ rectCluster(2.25, -0.3, 2.65, 0.3) });  // seen again, moved a little: the same candidate
+  EXPECT_TRUE(t.objects().empty());
+  ASSERT_EQ(t.tracker.candidates().size(), 1u);
+  t.update({ box });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].times_seen, 3);
+  EXPECT_NE(t.objects()[0].id, 0u);
+  EXPECT_TRUE(t.tracker.candidates().empty());
+  // Tracked, it is updated by every frame that sees it, as before.
+  t.update({ box });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].times_seen, 4);
+
+  // A phantom: a network's label on two frames, then not again within the window: dropped, never an object; seen
+  // once more later it starts again from one.
+  const Cluster phantom = rectCluster(-2.0, 1.0, -1.8, 1.2);
+  t.update({ box, phantom });
+  t.update({ box, phantom });
+  EXPECT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.tracker.candidates().size(), 1u);
+  t.update({ box }, 1.5);
+  EXPECT_TRUE(t.tracker.candidates().empty());
+  t.update({ box, phantom });
+  EXPECT_EQ(t.objects().size(), 1u);
+  ASSERT_EQ(t.tracker.candidates().size(), 1u);
+  EXPECT_EQ(t.tracker.candidates()[0].times_seen, 1);
+  // Two candidates of different classes at one place are two candidates.
+  t.update({ box, phantom, rectCluster(-2.0, 1.0, -1.8, 1.2, 2) });
+  EXPECT_EQ(t.tracker.candidates().size(), 2u);
+  t.tracker.clear(t.lc.world());
+  EXPECT_TRUE(t.tracker.candidates().empty());
+  EXPECT_TRUE(t.objects().empty());
+}
+
+TEST(Tracker, AMislabelOfATrackedObjectReplacesItOnlyOnceConfirmed)
+{
+  // A tracked box labelled "trash can" for a frame (and not "box"): the box stays, with its id. Labelled so for
+  // confirm_frames frames, it is a trash can (a relabelled object), as it was at the first such frame before.
+  const std::uint8_t trash_can = 2;
+  TrackerOnly t{ TrackerParams() };
+  const Cluster box = rectCluster(2.2, -0.3, 2.6, 0.3);
+  for (int i = 0; i < 3; ++i)
+  {
+    t.update({ box });
+  }
+  ASSERT_EQ(t.objects().size(), 1u);
+  const std::uint32_t id = t.objects()[0].id;
+  const Cluster relabelled = rectCluster(2.2, -0.3, 2.6, 0.3, trash_can);
+  t.update({ relabelled });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_EQ(t.objects()[0].id, id);
+  EXPECT_EQ(t.objects()[0].class_name, "box");
+  t.update({ relabelled });
+  t.update({ relabelled });
+  ASSERT_EQ(t.objects().size(), 1u);
+  EXPECT_NE(t.objects()[0].id, id);
+  EXPECT_EQ(t.objects()[0].class_name, "trash_can");
+  // At first sight (confirm_frames 1) one frame replaces it: the control.
+  TrackerOnly first;
+  first.update({ box });
+  first.update({ relabelled });
+  ASSERT_EQ(first.objects().size(), 1u);
+  EXPECT_EQ(first.objects()[0].class_name, "trash_can");
+}
 
 TEST(Tracker, ABoxSeenInTwoPiecesStaysOneObject)
 {
