@@ -470,10 +470,10 @@ std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, c
 {
   std::vector<bool> confirmed(clusters.size(), false);
   times_seen.assign(clusters.size(), 1);
-  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
-                                   [&](const TrackedObject& k)
-                                   { return stamp_s - k.last_seen_s > params_.confirm_window; }),
-                    candidates_.end());
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(),
+                     [&](const TrackedObject& k) { return stamp_s - k.last_seen_s > params_.confirm_window; }),
+      candidates_.end());
   // Each unmatched cluster takes the candidate of its class it overlaps, else the nearest within match_distance
   // (greedy, as tracked objects are matched); a candidate takes one cluster per frame.
   std::vector<bool> taken(candidates_.size(), false);
@@ -530,9 +530,9 @@ std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, c
   }
   candidates_.insert(candidates_.end(), std::make_move_iterator(started.begin()),
                      std::make_move_iterator(started.end()));
-  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
-                                   [](const TrackedObject& k) { return k.times_seen < 0; }),
-                    candidates_.end());
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(), [](const TrackedObject& k) { return k.times_seen < 0; }),
+      candidates_.end());
   return confirmed;
 }
 

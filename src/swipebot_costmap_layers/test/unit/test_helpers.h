@@ -21,10 +21,19 @@ inline swipebot_msgs::SemanticClasses classes()
   return swipebot_msgs::SemanticClasses::loadFile(SEMANTIC_CLASSES_YAML);
 }
 
-/// The default layer stack on the default 20 m x 20 m grid.
+/// The default parameters with every cluster an object at first sight (tracker confirm_frames 1): the tests of what
+/// the layers and the tracker do with objects feed a view once. Confirmation has its own tests.
+inline CostmapParams firstSight()
+{
+  CostmapParams p;
+  p.tracker.confirm_frames = 1;
+  return p;
+}
+
+/// The default layer stack on the default 20 m x 20 m grid (objects at first sight unless p says otherwise).
 struct Stack
 {
-  explicit Stack(const CostmapParams& p = CostmapParams(), const MapParamReader& static_params = MapParamReader())
+  explicit Stack(const CostmapParams& p = firstSight(), const MapParamReader& static_params = MapParamReader())
     : costmap(p, classes())
   {
     const MapParamReader none;

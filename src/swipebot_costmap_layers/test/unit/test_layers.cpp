@@ -148,7 +148,7 @@ TEST(UnmovableLayer, FragileObjectGetsItsKeepOutMargin)
 
 TEST(InflationLayer, ValuesMatchTheFormula)
 {
-  CostmapParams p;
+  CostmapParams p = test::firstSight();
   SemanticCostmap cm(p, test::classes());
   auto src = std::make_shared<FixedCellsLayer>();
   src->cells = { { 100, 200, kLethalObstacle, 0 } };
@@ -169,7 +169,7 @@ TEST(InflationLayer, ValuesMatchTheFormula)
 
 TEST(InflationLayer, MovableObjectsInflateByTheirCostNeverLethal)
 {
-  CostmapParams p;
+  CostmapParams p = test::firstSight();
   SemanticCostmap cm(p, test::classes());
   auto src = std::make_shared<FixedCellsLayer>();
   for (int di = -1; di <= 1; ++di)
@@ -226,7 +226,7 @@ TEST(StaticLayer, TracksTheSpaceNoSensorHasLookedAt)
   synthetic::Scene scene;
   scene.boxes = { wall(-4.0, 1.0, 6.0, 1.1), wall(-4.0, -1.1, 6.0, -1.0), wall(5.01, -1.0, 5.1, 1.0),
                   wall(2.0, -0.2, 2.4, 0.2) };
-  test::Stack tracking(CostmapParams(), MapParamReader({ { "track_unknown_space", "true" } }));
+  test::Stack tracking(test::firstSight(), MapParamReader({ { "track_unknown_space", "true" } }));
   tracking.scan(scene);
   tracking.costmap.update();
   EXPECT_EQ(tracking.cost(1.0, 0.0), kFreeSpace);        // crossed by rays
@@ -274,7 +274,7 @@ TEST(StaticLayer, LoadsAStaticMap)
     yaml << "image: sb_static.pgm\nresolution: 1.0\norigin: [4.0, 4.0, 0.0]\nnegate: 0\n"
             "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   }
-  CostmapParams p;
+  CostmapParams p = test::firstSight();
   SemanticCostmap cm(p, test::classes());
   auto layer = std::make_shared<StaticLayer>();
   cm.addLayer(layer, "static_layer", MapParamReader({ { "static_map", dir + "/sb_static.yaml" } }));
@@ -360,10 +360,8 @@ TEST(Tracker, AThinPostBesideAnObjectIsItsLegNotAnObstacle)
   EXPECT_EQ(staticCost(s, 1.71, -0.455), kLethalObstacle) << "a column as wide as a vase is no leg";
   EXPECT_EQ(staticCost(s, 1.71, 0.905), kLethalObstacle) << "a post beyond lidar_post_reach is no leg";
 
-  TrackerParams off;
-  off.lidar_post_reach = 0.0;
-  CostmapParams p;
-  p.tracker = off;
+  CostmapParams p = test::firstSight();
+  p.tracker.lidar_post_reach = 0.0;
   test::Stack control(p);
   control.observe(scene);
   EXPECT_EQ(staticCost(control, 1.71, 0.455), kLethalObstacle) << "control: with the rule off, a lethal post";

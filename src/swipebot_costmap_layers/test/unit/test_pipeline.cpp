@@ -187,7 +187,7 @@ TEST(CloudPipeline, ObjectLabelsOfACloseUpAreIgnored)
     return std::count_if(c.objects().begin(), c.objects().end(),
                          [](const TrackedObject& o) { return o.state == kStateFragile; });
   };
-  CostmapParams off;
+  CostmapParams off = test::firstSight();
   off.cloud.min_fragile_range = 0.0;
   test::Stack control(off);
   CloudStats all;
