@@ -134,3 +134,5 @@ contact_distance: 0.2           # m: a push that stalls (current, no progress) w
 back_off_distance: 0.4          # m reversed after an aborted push, then replan
 back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached
+back_off_fragile_clearance: 0.1 # m: reversing stops before the robot's disc comes nearer than this to a fragile object
+                                #   (and nearer than it is): the back-off is unplanned motion (0 = off)

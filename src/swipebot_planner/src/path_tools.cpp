@@ -437,6 +437,21 @@ int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::
   return -1;
 }
 
+bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& heading, double radius, double distance,
+                       const std::vector<std::vector<Eigen::Vector2d>>& fragile, double clearance)
+{
+  // The disc as a 16-gon around it (its faces touch the circle): never nearer to an object than the disc is.
+  constexpr int kSides = 16;
+  const double r = radius / std::cos(M_PI / kSides);
+  std::vector<Eigen::Vector2d> disc(kSides);
+  for (int i = 0; i < kSides; ++i)
+  {
+    const double a = 2.0 * M_PI * i / kSides;
+    disc[i] = position + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  return sweepApproaches(disc, -heading, distance, fragile, clearance) >= 0;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)

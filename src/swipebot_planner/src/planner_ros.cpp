@@ -55,9 +55,11 @@ std::string NodeParams::validate() const
   {
     return "push_heavy_retries must be >= 0";
   }
-  if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0) || !(push_goal_clearance >= 0.0))
+  if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0) || !(push_goal_clearance >= 0.0) ||
+      !(back_off_fragile_clearance >= 0.0))
   {
-    return "push_fragile_clearance, push_fragile_lookahead and push_goal_clearance must be >= 0";
+    return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance and back_off_fragile_clearance must "
+           "be >= 0";
   }
   if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0))
   {
@@ -113,6 +115,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_fragile_clearance", n.push_fragile_clearance);
   get("push_fragile_lookahead", n.push_fragile_lookahead);
   get("push_goal_clearance", n.push_goal_clearance);
+  get("back_off_fragile_clearance", n.back_off_fragile_clearance);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
@@ -1193,15 +1196,29 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     // Reverse only while the robot's rim behind it stays off lethal/unknown cells (the supervisor's
     // back_off_timeout ends a blocked back-off and the replan takes over).
+    // Nor while the disc reversing would come within back_off_fragile_clearance of a fragile object.
     const double reach = config_.grid.robot_radius + 0.1;
-    const Path behind = { robot, robot - reach * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw)) };
-    if (!blockedAhead(grid_, behind, 0, reach, decision_.pushed_object))
+    const Path behind = { robot, robot - reach * heading };
+    std::vector<std::vector<Eigen::Vector2d>> fragile;
+    for (const auto& o : objects_)
     {
-      cmd.linear = -config_.supervisor.back_off_speed;
+      if (o.state == swipebot_msgs::SemanticObject::STATE_FRAGILE)
+      {
+        fragile.push_back(fromMsg(o).footprint);
+      }
+    }
+    if (reverseApproaches(robot, heading, config_.grid.robot_radius, reach, fragile,
+                          config_.node.back_off_fragile_clearance))
+    {
+      ROS_WARN_THROTTLE(1.0, "planner: fragile object behind, not backing off further");
+    }
+    else if (blockedAhead(grid_, behind, 0, reach, decision_.pushed_object))
+    {
+      ROS_WARN_THROTTLE(1.0, "planner: obstacle behind, not backing off further");
     }
     else
     {
-      ROS_WARN_THROTTLE(1.0, "planner: obstacle behind, not backing off further");
+      cmd.linear = -config_.supervisor.back_off_speed;
     }
   }
   else if (!decision_.stop && !path_.empty())

@@ -129,6 +129,15 @@ int sweepApproaches(const std::vector<Eigen::Vector2d>& footprint, const Eigen::
                     const std::vector<std::vector<Eigen::Vector2d>>& others, double clearance);
 
 /**
+ * True when the robot's disc (radius m, centred at position), reversed up to distance (m) against heading (unit),
+ * comes nearer than clearance (m) to one of fragile (convex footprints) and nearer than it is now (sweepApproaches):
+ * a back-off is unplanned motion, and the ray behind the robot's centre that keeps it off obstacles misses a fragile
+ * object beside the rear of the disc (random:66: a vase grazed while backing off from a heavy box).
+ */
+bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& heading, double radius, double distance,
+                       const std::vector<std::vector<Eigen::Vector2d>>& fragile, double clearance);
+
+/**
  * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of
  * the raw costmap farther than margin from it (as sweepClear) or one of others (other objects' footprints, which
  * the raw costmap does not make lethal when they are movable). A push that stalls without moving such an object is

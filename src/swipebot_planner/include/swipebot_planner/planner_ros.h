@@ -65,11 +65,13 @@ struct NodeParams
   double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
   double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
-  double push_outcome_distance = 3.0;     // m: a new push is looked ahead this far for a way past the object (0 = off)
-  double push_outcome_step = 0.25;        // m between the pushed places looked at
-  bool push_outcome_seen_only = true;     // the look-ahead counts only ways through space the costmap has seen
-                                          //   (unknown cells blocked; none looked for while the goal is unseen)
-  bool push_outcome_unveil = false;       // ... except what tracked objects hide and the goal's neighbourhood
+  double back_off_fragile_clearance = 0.1;  // m: a back-off stops before the robot's disc comes this near a fragile
+                                            //   object (and nearer than it is); 0 = off
+  double push_outcome_distance = 3.0;  // m: a new push is looked ahead this far for a way past the object (0 = off)
+  double push_outcome_step = 0.25;     // m between the pushed places looked at
+  bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen
+                                       //   (unknown cells blocked; none looked for while the goal is unseen)
+  bool push_outcome_unveil = false;    // ... except what tracked objects hide and the goal's neighbourhood
   std::string validate() const;
 };
 

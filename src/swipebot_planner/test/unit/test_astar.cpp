@@ -673,6 +673,31 @@ TEST(PathTools, PushRoomStopsAtAMovableNeighbourTheCostmapDoesNotShow)
   EXPECT_TRUE(sweepMeets(grid, b.footprint, right, 0.05, { touching.footprint })) << "overlapping already";
 }
 
+TEST(PathTools, ABackOffStopsBeforeTheDiscReversesIntoAFragileObjectBesideItsRear)
+{
+  // random:66: backing off from a heavy box, the robot (radius 0.25 m) at (1.84, -0.57) facing 53 degrees, a vase of
+  // 0.08 m radius at (1.88, -0.95) behind and to the right of it, 0.05 m from the disc. The ray behind the centre
+  // passes 0.18 m from the vase; the disc reversing 0.1 m touches it.
+  std::vector<Eigen::Vector2d> vase;
+  for (int i = 0; i < 16; ++i)
+  {
+    const double a = 2.0 * M_PI * i / 16.0;
+    vase.emplace_back(1.88 + 0.08 * std::cos(a), -0.95 + 0.08 * std::sin(a));
+  }
+  const std::vector<std::vector<Eigen::Vector2d>> fragile = { vase };
+  const Eigen::Vector2d robot(1.84, -0.57);
+  const double yaw = 0.93;
+  const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw));
+  EXPECT_TRUE(reverseApproaches(robot, heading, 0.25, 0.35, fragile, 0.1));
+  EXPECT_TRUE(reverseApproaches(robot, heading, 0.25, 0.35, fragile, 0.01)) << "it would touch it";
+  EXPECT_FALSE(reverseApproaches(robot, heading, 0.25, 0.35, fragile, 0.0)) << "clearance 0: off";
+  EXPECT_FALSE(reverseApproaches(robot, -heading, 0.25, 0.35, fragile, 0.1)) << "facing the other way: away from it";
+  EXPECT_FALSE(reverseApproaches(robot, heading, 0.25, 0.35, {}, 0.1)) << "no fragile object";
+  // 0.65 m from it, reversing 0.35 m towards it stays 0.3 m away: free to back off, unless the clearance is more.
+  EXPECT_FALSE(reverseApproaches(Eigen::Vector2d(1.88, 0.03), Eigen::Vector2d(0.0, 1.0), 0.25, 0.35, fragile, 0.1));
+  EXPECT_TRUE(reverseApproaches(Eigen::Vector2d(1.88, 0.03), Eigen::Vector2d(0.0, 1.0), 0.25, 0.35, fragile, 0.35));
+}
+
 TEST(PathTools, APushTowardsAFragileObjectIsSeenBeforeItGetsNearerThanTheClearance)
 {
   // A 0.4 m box with a vase (0.2 m square) 0.4 m ahead of it (+x), its lower edge 0.05 m above the box's upper one (the
