@@ -22,7 +22,7 @@ import sys
 from collections.abc import Sequence
 
 from swipebot_bringup import evaluation as ev
-from swipebot_bringup.options import parse_param
+from swipebot_bringup.options import add_param_argument, parse_param
 
 SUITES = {
     "paper": ["paper_1", "paper_2"],
@@ -122,14 +122,7 @@ def main(argv=None) -> int:
         "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
     )
     parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds per run")
-    parser.add_argument(
-        "--param",
-        dest="params",
-        action="append",
-        default=[],
-        metavar="NODE/KEY=VALUE",
-        help="passed to every run's bringup (repeatable): a node's parameter over its YAML file",
-    )
+    add_param_argument(parser, "; passed to every run's bringup")
     args = parser.parse_args(argv)
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")

@@ -65,6 +65,19 @@ class BringupOptions:
             parse_param(text)
 
 
+def add_param_argument(parser: argparse.ArgumentParser, what: str = "") -> None:
+    """--param NODE/KEY=VALUE (repeatable, into args.params); what: where it goes, for the help text."""
+    parser.add_argument(
+        "--param",
+        dest="params",
+        action="append",
+        default=[],
+        metavar="NODE/KEY=VALUE",
+        help="set a node's parameter over its YAML file (repeatable), e.g. costmap_node/tracker/confirm_frames=1"
+        + what,
+    )
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     d = BringupOptions()
     parser.add_argument("--scenario", default=d.scenario, help="shipped name, YAML path or random:<seed>")
@@ -80,14 +93,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--real-time-factor", type=float, default=d.real_time_factor, help="1 = wall clock, 0 = max")
     parser.add_argument("--camera", default="%dx%d" % (d.camera_width, d.camera_height), help="WxH")
     parser.add_argument("--baseline", default=d.baseline, choices=BASELINES)
-    parser.add_argument(
-        "--param",
-        dest="params",
-        action="append",
-        default=[],
-        metavar="NODE/KEY=VALUE",
-        help="set a node's parameter over its YAML file (repeatable), e.g. costmap_node/tracker/confirm_frames=1",
-    )
+    add_param_argument(parser)
 
 
 def from_args(args: argparse.Namespace) -> BringupOptions:
