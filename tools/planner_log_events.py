@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Per run of an evaluate batch: outcome, solvable, solvable_at_end and counts of planner log events.
+
+    python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder
+
+The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
+unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
+too-heavy verdicts, jams and their retries. The last line counts, per event, the runs with it and (in brackets) how
+many of those failed.
+"""
+
+import glob
+import json
+import os
+import sys
+from collections import Counter
+
+EVENTS = {
+    "as_planned": "there is no way round: pushing it as planned",
+    "unseen_goal": "the goal is in unseen space",
+    "other_face": "leaves no way past it; pushing it",
+    "go_round": "going round it",
+    "too_heavy": " too heavy: ",
+    "jammed": "jammed after moving",
+    "wedged": "wedged",
+    "retry": "pushing it again another way",
+}
+
+
+def main(out: str) -> None:
+    with_event, failed = Counter(), Counter()
+    for path in sorted(glob.glob(os.path.join(out, "runs", "*", "run.json"))):
+        with open(path) as f:
+            run = json.load(f)
+        log_path = os.path.join(os.path.dirname(path), "logs", "planner_node.log")
+        log = ""
+        if os.path.exists(log_path):
+            with open(log_path, errors="replace") as f:
+                log = f.read()
+        counts = {k: log.count(v) for k, v in EVENTS.items()}
+        print(
+            "%-10s %-5s solvable=%-5s at_end=%-5s %-30s %s"
+            % (
+                run["scenario"],
+                run["success"],
+                run.get("solvable"),
+                run.get("solvable_at_end"),
+                run["reason"][:30],
+                " ".join("%s=%d" % (k, v) for k, v in counts.items() if v),
+            )
+        )
+        for k, v in counts.items():
+            if v:
+                with_event[k] += 1
+                failed[k] += 0 if run["success"] else 1
+    summary = ", ".join("%s %d (%d)" % (k, with_event[k], failed[k]) for k in EVENTS)
+    print("runs with the event (of them failed):", summary)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
