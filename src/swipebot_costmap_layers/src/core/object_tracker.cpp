@@ -146,6 +146,54 @@ double hullGap(const Polygon& a, const Polygon& b)
   return d;
 }
 
+/// Greedy association, same class only: a cluster overlapping a track's camera hull first (a close object is seen in
+/// part, its view's centroid far from the whole object's), then the nearest camera-hull centroid within
+/// match_distance; each cluster and each track at most once. Only clusters with eligible[c]. Returns each cluster's
+/// track index, -1 for none. Camera against camera: the LIDAR growth of a published footprint would shift the centroid.
+std::vector<int> associate(const std::vector<Cluster>& clusters, const std::vector<bool>& eligible,
+                           const std::vector<TrackedObject>& tracks, double match_distance)
+{
+  struct Pair
+  {
+    bool overlap;
+    double d;
+    std::size_t c;
+    std::size_t o;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+  {
+    for (std::size_t o = 0; o < tracks.size() && eligible[c]; ++o)
+    {
+      if (clusters[c].class_id != tracks[o].class_id)
+      {
+        continue;
+      }
+      const Point2 oc = polygonCentroid(tracks[o].observed);
+      const double d = std::hypot(clusters[c].centroid.x - oc.x, clusters[c].centroid.y - oc.y);
+      const bool overlap = convexPolygonsOverlap(clusters[c].hull, tracks[o].observed);
+      if (overlap || d <= match_distance)
+      {
+        pairs.push_back(Pair{ overlap, d, c, o });
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.overlap != b.overlap ? a.overlap : a.d < b.d; });
+  std::vector<int> track_of_cluster(clusters.size(), -1);
+  std::vector<bool> taken(tracks.size(), false);
+  for (const Pair& p : pairs)
+  {
+    if (track_of_cluster[p.c] >= 0 || taken[p.o])
+    {
+      continue;
+    }
+    track_of_cluster[p.c] = static_cast<int>(p.o);
+    taken[p.o] = true;
+  }
+  return track_of_cluster;
+}
+
 std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t k)
 {
   while (parent[k] != k)
@@ -260,49 +308,17 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
                            WorldModel& world)
 {
   std::vector<TrackedObject>& objects = world.objects;
-  // Greedy association, same class only: a cluster overlapping an object's camera hull first
-  // (a close object is seen in part, its view's centroid far from the whole object's), then the
-  // nearest camera-hull centroid within match_distance. Camera against camera: the LIDAR growth
-  // of the published footprint would shift the centroid.
-  struct Pair
-  {
-    bool overlap;
-    double d;
-    std::size_t c;
-    std::size_t o;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-  {
-    for (std::size_t o = 0; o < objects.size(); ++o)
-    {
-      if (clusters[c].class_id != objects[o].class_id)
-      {
-        continue;
-      }
-      const Point2 oc = polygonCentroid(objects[o].observed);
-      const double d = std::hypot(clusters[c].centroid.x - oc.x, clusters[c].centroid.y - oc.y);
-      const bool overlap = convexPolygonsOverlap(clusters[c].hull, objects[o].observed);
-      if (overlap || d <= params_.match_distance)
-      {
-        pairs.push_back(Pair{ overlap, d, c, o });
-      }
-    }
-  }
-  std::sort(pairs.begin(), pairs.end(),
-            [](const Pair& a, const Pair& b) { return a.overlap != b.overlap ? a.overlap : a.d < b.d; });
   constexpr int kUnmatched = -1;      // a new object
   constexpr int kPartOfMatched = -2;  // joins the object that another cluster matched (extra_parts)
-  std::vector<int> match_of_cluster(clusters.size(), kUnmatched);
+  std::vector<int> match_of_cluster =
+      associate(clusters, std::vector<bool>(clusters.size(), true), objects, params_.match_distance);
   std::vector<bool> object_matched(objects.size(), false);
-  for (const Pair& p : pairs)
+  for (const int o : match_of_cluster)
   {
-    if (match_of_cluster[p.c] >= 0 || object_matched[p.o])
+    if (o >= 0)
     {
-      continue;
+      object_matched[o] = true;
     }
-    match_of_cluster[p.c] = static_cast<int>(p.o);
-    object_matched[p.o] = true;
   }
   // Objects do not interpenetrate: a further cluster of the same class whose centroid lies inside
   // an object's camera hull is another part of that object (a close box seen in two pieces), not a
@@ -474,9 +490,10 @@ std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, c
       std::remove_if(candidates_.begin(), candidates_.end(),
                      [&](const TrackedObject& k) { return stamp_s - k.last_seen_s > params_.confirm_window; }),
       candidates_.end());
-  // Each unmatched cluster takes the candidate of its class it overlaps, else the nearest within match_distance
-  // (greedy, as tracked objects are matched); a candidate takes one cluster per frame.
-  std::vector<bool> taken(candidates_.size(), false);
+  // Each unmatched cluster takes a candidate as clusters take tracked objects (associate); a promoted candidate
+  // leaves the list, a cluster that took none starts one.
+  const std::vector<int> candidate_of = associate(clusters, unmatched, candidates_, params_.match_distance);
+  std::vector<bool> promoted(candidates_.size(), false);
   std::vector<TrackedObject> started;
   for (std::size_t c = 0; c < clusters.size(); ++c)
   {
@@ -484,55 +501,35 @@ std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, c
     {
       continue;
     }
-    const Cluster& cl = clusters[c];
-    int best = -1;
-    double best_d = params_.match_distance;
-    bool best_overlap = false;
-    for (std::size_t k = 0; k < candidates_.size(); ++k)
+    TrackedObject seen;
+    seen.class_id = clusters[c].class_id;
+    seen.observed = clusters[c].hull;
+    seen.footprint = clusters[c].hull;
+    seen.centroid = clusters[c].centroid;
+    seen.last_seen_s = stamp_s;
+    seen.times_seen = candidate_of[c] >= 0 ? candidates_[candidate_of[c]].times_seen + 1 : 1;
+    times_seen[c] = seen.times_seen;
+    confirmed[c] = seen.times_seen >= params_.confirm_frames;
+    if (candidate_of[c] >= 0)
     {
-      if (taken[k] || candidates_[k].class_id != cl.class_id)
-      {
-        continue;
-      }
-      const double d = std::hypot(cl.centroid.x - candidates_[k].centroid.x, cl.centroid.y - candidates_[k].centroid.y);
-      const bool overlap = convexPolygonsOverlap(cl.hull, candidates_[k].observed);
-      if ((overlap && (!best_overlap || d < best_d)) || (!best_overlap && d <= best_d))
-      {
-        best = static_cast<int>(k);
-        best_d = d;
-        best_overlap = overlap;
-      }
+      promoted[candidate_of[c]] = confirmed[c];
+      candidates_[candidate_of[c]] = std::move(seen);
     }
-    TrackedObject* k = nullptr;
-    if (best >= 0)
+    else if (!confirmed[c])
     {
-      taken[best] = true;
-      k = &candidates_[best];
-      ++k->times_seen;
-    }
-    else
-    {
-      started.emplace_back();
-      k = &started.back();
-      k->class_id = cl.class_id;
-      k->times_seen = 1;
-    }
-    k->observed = cl.hull;
-    k->footprint = cl.hull;
-    k->centroid = cl.centroid;
-    k->last_seen_s = stamp_s;
-    times_seen[c] = k->times_seen;
-    confirmed[c] = k->times_seen >= params_.confirm_frames;
-    if (confirmed[c])
-    {
-      k->times_seen = -1;  // promoted: no longer a candidate
+      started.push_back(std::move(seen));
     }
   }
-  candidates_.insert(candidates_.end(), std::make_move_iterator(started.begin()),
-                     std::make_move_iterator(started.end()));
-  candidates_.erase(
-      std::remove_if(candidates_.begin(), candidates_.end(), [](const TrackedObject& k) { return k.times_seen < 0; }),
-      candidates_.end());
+  std::vector<TrackedObject> kept;
+  for (std::size_t k = 0; k < candidates_.size(); ++k)
+  {
+    if (!promoted[k])
+    {
+      kept.push_back(std::move(candidates_[k]));
+    }
+  }
+  kept.insert(kept.end(), std::make_move_iterator(started.begin()), std::make_move_iterator(started.end()));
+  candidates_ = std::move(kept);
   return confirmed;
 }
 
