@@ -73,6 +73,10 @@ push_outcome_seen_only: true    # the look-ahead counts only ways through space 
 push_outcome_unveil: false      # true: the look-ahead also takes what tracked objects hide from the robot and the
                                 #   goal's neighbourhood (goal_escape_radius) as free; measured on corridors 50-99:
                                 #   36 of 50 against 38 of 50 without (session 16), so off
+push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, pushes off the faces are looked at too:
+                                #   along the plan's crossing of the object, then from its centroid towards the goal,
+                                #   each if more than this from every face tried (random:54: a box 32 degrees askew in
+                                #   a wall's corner leaves it only along the corridor) (0 = off)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

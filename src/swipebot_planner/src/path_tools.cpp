@@ -464,11 +464,8 @@ bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& foo
          sweepMeets(grid, footprint, direction, distance, others);
 }
 
-bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
-                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
+bool crossingDirection(const SearchGrid& grid, const Path& path, uint32_t object_id, Eigen::Vector2d* direction)
 {
-  const auto excluded = [&jammed](const Eigen::Vector2d& v) { return nearJammed(v, jammed); };
   bool inside = false, done = false;
   Eigen::Vector2d entry(0.0, 0.0), last(0.0, 0.0);
   for (size_t i = 1; i < path.size() && !done; ++i)
@@ -495,9 +492,23 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
   {
     return false;
   }
+  *direction = crossing.normalized();
+  return true;
+}
+
+bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
+                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
+{
+  const auto excluded = [&jammed](const Eigen::Vector2d& v) { return nearJammed(v, jammed); };
+  Eigen::Vector2d crossing;
+  if (!crossingDirection(grid, path, object_id, &crossing))
+  {
+    return false;
+  }
   // Faces from the footprint's minimum-area bounding rectangle (rotating calipers over its edges): robust
   // to hulls of many short edges, as perception delivers them.
-  Eigen::Vector2d d = crossing.normalized();
+  Eigen::Vector2d d = crossing;
   double best_area = std::numeric_limits<double>::infinity();
   Eigen::Vector2d axis(1.0, 0.0);
   for (size_t i = 0, j = footprint.size() - 1; footprint.size() >= 3 && i < footprint.size(); j = i++)
@@ -524,7 +535,7 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
   }
   if (std::isfinite(best_area))
   {
-    const Eigen::Vector2d along = crossing.normalized();
+    const Eigen::Vector2d& along = crossing;
     const Eigen::Vector2d normal(-axis.y(), axis.x());
     std::vector<std::pair<double, Eigen::Vector2d>> faces;
     for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })

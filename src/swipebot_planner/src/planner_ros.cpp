@@ -65,6 +65,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_distance must be >= 0, push_outcome_step > 0";
   }
+  if (!(push_outcome_off_face_angle >= 0.0) || !(push_outcome_off_face_angle < M_PI_2))
+  {
+    return "push_outcome_off_face_angle must be in [0, pi/2)";
+  }
   return "";
 }
 
@@ -120,6 +124,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
   get("push_outcome_unveil", n.push_outcome_unveil);
+  get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -773,10 +778,11 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   params.max_distance = n.push_outcome_distance;
   params.margin = config_.grid.footprint_margin;
   const std::vector<Eigen::Vector2d>& footprint = world_.find(id)->footprint;
-  std::vector<Eigen::Vector2d> excluded = jams_.jammed(id);
-  Eigen::Vector2d candidate = *direction;
+  const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
+  std::vector<Eigen::Vector2d> excluded = jammed, faces;
   std::string tried;
-  for (;;)  // the face chosen, then the others within 90 degrees of the crossing
+  // Whether a push along candidate opens a way; if so it is the push (the first way looked at is avoided).
+  const auto opens = [&](const Eigen::Vector2d& candidate, const char* how)
   {
     const PushOutcome outcome = pushOutcome(view, id, candidate, robot, goal, &outcome_planner_, params);
     if (outcome.clears())
@@ -788,9 +794,9 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       if (!tried.empty())
       {
         ROS_INFO(
-            "planner: pushing object %u %s leaves no way past it; pushing it (%.2f, %.2f) instead (a way "
+            "planner: pushing object %u %s leaves no way past it; pushing it (%.2f, %.2f)%s instead (a way "
             "opens after %.2f m; %.0f ms)",
-            id, tried.c_str(), candidate.x(), candidate.y(), outcome.clears_at,
+            id, tried.c_str(), candidate.x(), candidate.y(), how, outcome.clears_at,
             (ros::WallTime::now() - started).toSec() * 1e3);
         jams_.avoid(id, *direction);
         *direction = candidate;
@@ -801,7 +807,17 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) (room %.2f m)", tried.empty() ? "" : ", ", candidate.x(),
                   candidate.y(), outcome.room);
     tried += text;
+    return false;
+  };
+  Eigen::Vector2d candidate = *direction;
+  for (;;)  // the face chosen, then the others within 90 degrees of the crossing
+  {
+    if (opens(candidate, ""))
+    {
+      return true;
+    }
     excluded.push_back(candidate);
+    faces.push_back(candidate);
     Eigen::Vector2d next;
     if (!pushDirection(grid_, path_, id, footprint, n.push_snap_angle, &next, n.push_sweep_distance,
                        config_.grid.footprint_margin, excluded) ||
@@ -810,6 +826,21 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       break;
     }
     candidate = next;
+  }
+  // Then off its faces: along the plan's crossing, towards the goal (random:54).
+  Eigen::Vector2d crossing;
+  const swipebot_msgs::SemanticObject* object = findObject(id);
+  if (object && crossingDirection(grid_, path_, id, &crossing))
+  {
+    for (const Eigen::Vector2d& off :
+         offFaceDirections(crossing, Eigen::Vector2d(object->centroid.x, object->centroid.y), goal, faces,
+                           n.push_outcome_off_face_angle))
+    {
+      if (!nearJammed(off, jammed) && opens(off, " off its faces"))
+      {
+        return true;
+      }
+    }
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;

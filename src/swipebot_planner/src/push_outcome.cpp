@@ -272,6 +272,38 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
   return outcome;
 }
 
+std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, const Eigen::Vector2d& centroid,
+                                               const Eigen::Vector2d& goal, const std::vector<Eigen::Vector2d>& tried,
+                                               double min_angle)
+{
+  std::vector<Eigen::Vector2d> out;
+  if (!(min_angle > 0.0) || !(crossing.norm() > 1e-9))
+  {
+    return out;
+  }
+  const auto far_from = [](const Eigen::Vector2d& d, const std::vector<Eigen::Vector2d>& others, double angle)
+  {
+    const double cos_angle = std::cos(angle);
+    return std::none_of(others.begin(), others.end(),
+                        [&](const Eigen::Vector2d& o) { return o.norm() > 1e-9 && d.dot(o.normalized()) > cos_angle; });
+  };
+  constexpr double kSame = 0.05;  // rad: the goal's way this near the crossing is the crossing
+  const Eigen::Vector2d along = crossing.normalized();
+  std::vector<Eigen::Vector2d> candidates = { along };
+  if ((goal - centroid).norm() > 1e-9)
+  {
+    candidates.push_back((goal - centroid).normalized());
+  }
+  for (const Eigen::Vector2d& d : candidates)
+  {
+    if (d.dot(along) > 1e-9 && far_from(d, tried, min_angle) && far_from(d, out, kSame))
+    {
+      out.push_back(d);
+    }
+  }
+  return out;
+}
+
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                AStarPlanner* planner, double clearance, bool without_pushing)
 {

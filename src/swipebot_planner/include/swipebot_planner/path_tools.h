@@ -79,15 +79,18 @@ struct PushLine
   double half_width = 0.0;                // m, half the footprint's extent across direction
 };
 
+/** The unit direction in which the path crosses object_id's zone (first entry -> last point of that first crossing);
+ *  false when it does not cross it (or by less than a cell). */
+bool crossingDirection(const SearchGrid& grid, const Path& path, uint32_t object_id, Eigen::Vector2d* direction);
+
 /**
- * The direction in which the path crosses object_id's zone (first entry -> last point of that first crossing),
- * snapped to the nearest face normal of the footprint's minimum-area bounding rectangle when within snap_angle
- * (rad): pushing square onto a face keeps a box from turning. Among the faces within snap_angle the best aligned
- * whose push over sweep_distance (m) stays clear (sweepClear, margin m) wins; when none does and the crossing
- * itself does not push clear either, the best-aligned face within 90 degrees that does (a diagonal approach must
- * not drive the object into its neighbour). Directions within 45 degrees of a jammed one (unit vectors: pushes
- * of this object that stalled after it had moved, JamMemory) are never chosen while another face within 90 degrees
- * of the crossing is left. False when the path does not cross.
+ * The direction in which the path crosses object_id's zone (crossingDirection), snapped to the nearest face normal of
+ * the footprint's minimum-area bounding rectangle when within snap_angle (rad): pushing square onto a face keeps a box
+ * from turning. Among the faces within snap_angle the best aligned whose push over sweep_distance (m) stays clear
+ * (sweepClear, margin m) wins; when none does and the crossing itself does not push clear either, the best-aligned face
+ * within 90 degrees that does (a diagonal approach must not drive the object into its neighbour). Directions within 45
+ * degrees of a jammed one (unit vectors: pushes of this object that stalled after it had moved, JamMemory) are never
+ * chosen while another face within 90 degrees of the crossing is left. False when the path does not cross.
  */
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
                    const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,

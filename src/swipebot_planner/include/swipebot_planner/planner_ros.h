@@ -72,6 +72,8 @@ struct NodeParams
   bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen
                                        //   (unknown cells blocked; none looked for while the goal is unseen)
   bool push_outcome_unveil = false;    // ... except what tracked objects hide and the goal's neighbourhood
+  double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
+                                              //   towards the goal this far from every face tried are (0 = off)
   std::string validate() const;
 };
 

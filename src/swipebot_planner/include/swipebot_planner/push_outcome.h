@@ -84,6 +84,19 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                AStarPlanner* planner, double clearance = 0.1, bool without_pushing = false);
 
+/**
+ * The pushes off an object's faces that the look-ahead tries once no push onto a face opens a way (random:54,
+ * session 18: a box standing 32 degrees askew beside a wall could leave its corner only along the corridor, and both
+ * faces within 90 degrees of the plan drove it into the wall or its neighbour): the direction the plan crosses it
+ * (crossing, unit), then from its centroid towards the goal -- each within 90 degrees of the crossing and more than
+ * min_angle (rad) from every direction in tried (the faces looked at); the second only when it is not the first
+ * (3 degrees apart: a plan crossing 5 degrees into the wall runs the object into it, the goal's way may not). Empty
+ * with min_angle <= 0.
+ */
+std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, const Eigen::Vector2d& centroid,
+                                               const Eigen::Vector2d& goal, const std::vector<Eigen::Vector2d>& tried,
+                                               double min_angle);
+
 /** A convex footprint grown by distance (m): every face moved out by distance (a polygon offset with mitred corners);
  *  fewer than three points stay as they are. */
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance);

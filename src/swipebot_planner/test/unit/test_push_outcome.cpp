@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "swipebot_planner/path_tools.h"
 #include "swipebot_planner/push_outcome.h"
 #include "test_grids.h"
 
@@ -192,6 +194,87 @@ TEST(PushOutcome, WhatAnObjectHidesIsUnveiledForTheLookAheadAndNothingElse)
   EXPECT_GE(out.clears_at, 2.0) << "once the box is out of the lane, as with everything seen";
   EXPECT_LE(out.clears_at, 3.0);
   EXPECT_FALSE(wayAround(view, 1, kRobot, kGoal, &planner, 0.1, true)) << "the box fills the lane";
+}
+
+namespace
+{
+/** random:54 (session 18): a 0.44 x 0.32 m box standing 32 degrees askew against the bottom wall, a trolley (not
+ *  movable here) right above it, a barrel post beyond that reaches the top wall and leaves a 0.7 m passage below it:
+ *  the only way on is through the box and under the post. */
+PlanningWorld askewBoxBesideTheWall(MovableObject* out)
+{
+  PlanningWorld world;
+  world.costs = corridor(8.0);
+  const double a = -32.0 * M_PI / 180.0;
+  const Eigen::Vector2d c(1.3, 0.55), u(std::cos(a), std::sin(a)), v(-std::sin(a), std::cos(a));
+  MovableObject b;
+  b.id = 1;
+  b.push_cost = 3.0;
+  b.footprint = { c - 0.22 * u - 0.16 * v, c + 0.22 * u - 0.16 * v, c + 0.22 * u + 0.16 * v, c - 0.22 * u + 0.16 * v };
+  markLethal(&world.costs, box(100, 1.1, 0.9, 1.6, 1.75, 0.0), 0.25);  // the trolley above it
+  markLethal(&world.costs, box(101, 1.1, 1.75, 1.6, 2.3, 0.0), 0.25);  // ... and the stuff between it and the wall
+  markLethal(&world.costs, box(102, 2.5, 0.95, 3.1, 2.3, 0.0), 0.25);  // the post, up to the top wall
+  markLethal(&world.costs, b, 0.25);
+  world.movable = { b };
+  *out = b;
+  return world;
+}
+}  // namespace
+
+TEST(PushOutcome, OffFaceDirectionsAreTheCrossingThenTowardsTheGoalFarFromTheFacesTried)
+{
+  const double a = 32.0 * M_PI / 180.0;
+  const std::vector<Eigen::Vector2d> faces = { { std::cos(a), -std::sin(a) }, { std::sin(a), std::cos(a) } };
+  const Eigen::Vector2d centroid(1.0, 1.0), crossing(1.0, 0.0);
+  const Eigen::Vector2d up_right = centroid + Eigen::Vector2d(std::cos(0.45), std::sin(0.45));  // 26 deg up
+  std::vector<Eigen::Vector2d> off = offFaceDirections(crossing, centroid, up_right, faces, 0.26);
+  ASSERT_EQ(off.size(), 2u) << "the crossing (32 deg from a face), then the goal's way (26 deg from it)";
+  EXPECT_NEAR(off[0].x(), 1.0, 1e-9);
+  EXPECT_NEAR(std::atan2(off[1].y(), off[1].x()), 0.45, 1e-9);
+  EXPECT_EQ(offFaceDirections(crossing, centroid, centroid + Eigen::Vector2d(3.0, 0.1), faces, 0.26).size(), 1u)
+      << "the goal's way 2 deg from the crossing is the crossing";
+  EXPECT_EQ(offFaceDirections(crossing, centroid, centroid + Eigen::Vector2d(3.0, 0.5), faces, 0.26).size(), 2u)
+      << "9.5 deg from it is another way";
+  EXPECT_EQ(offFaceDirections(crossing, centroid, centroid - Eigen::Vector2d(2.0, 0.0), faces, 0.26).size(), 1u)
+      << "a goal behind the object is no way to push it";
+  EXPECT_TRUE(offFaceDirections(crossing, centroid, up_right, faces, 0.0).empty()) << "0 = off";
+  EXPECT_TRUE(offFaceDirections(crossing, centroid, up_right, faces, 0.6).empty()) << "both within 34 deg of a face";
+  const std::vector<Eigen::Vector2d> square = { { 1.0, 0.0 }, { 0.0, 1.0 } };
+  EXPECT_EQ(offFaceDirections(crossing, centroid, up_right, square, 0.26).size(), 1u)
+      << "a crossing onto a face was looked at with the faces";
+}
+
+TEST(PushOutcome, AnAskewBoxBesideTheWallOpensTheWayOnlyPushedOffItsFacesAlongTheCorridor)
+{
+  MovableObject b;
+  const PlanningWorld world = askewBoxBesideTheWall(&b);
+  const Eigen::Vector2d robot(0.4, 0.8), goal(6.0, 0.6);
+  AStarPlanner planner{ AStarParams() };
+  const SearchGrid grid = buildSearchGrid(world.costs, world.movable, {}, world.params);
+  const PlanResult plan = planner.plan(grid, robot, goal);
+  ASSERT_EQ(plan.status, PlanStatus::kSuccess);
+  ASSERT_EQ(plan.objects, std::vector<uint32_t>{ 1 }) << "the way on goes through the box";
+  EXPECT_FALSE(wayAround(world, 1, robot, goal, &planner)) << "and nowhere else";
+  const double a = 32.0 * M_PI / 180.0;
+  const Eigen::Vector2d into_wall(std::cos(a), -std::sin(a)), up(std::sin(a), std::cos(a));
+  const PushOutcome wall = pushOutcome(world, 1, into_wall, robot, goal, &planner);
+  EXPECT_LE(wall.room, 0.25) << "the wall is right below it";
+  EXPECT_FALSE(wall.clears());
+  EXPECT_FALSE(pushOutcome(world, 1, up, robot, goal, &planner).clears()) << "the trolley is right above it";
+  Eigen::Vector2d crossing;
+  ASSERT_TRUE(crossingDirection(grid, cellsToPath(grid, plan.cells), 1, &crossing));
+  EXPECT_GT(crossing.x(), std::cos(0.26)) << "the plan crosses the box along the corridor";
+  const std::vector<Eigen::Vector2d> off =
+      offFaceDirections(crossing, Eigen::Vector2d(1.3, 0.55), goal, { into_wall, up }, 0.26);
+  ASSERT_EQ(off.size(), 2u) << "the crossing, then the goal's way";
+  // The plan crosses the box 5 degrees down, into the wall after 0.75 m; towards the goal it slides along the wall.
+  const PushOutcome crossed = pushOutcome(world, 1, off[0], robot, goal, &planner);
+  EXPECT_FALSE(crossed.clears()) << "room " << crossed.room;
+  const PushOutcome along = pushOutcome(world, 1, off[1], robot, goal, &planner);
+  ASSERT_TRUE(along.clears()) << "room " << along.room;
+  // Its rear (x 1.03 + s) must be past the post (x 3.1) and its inflation before the robot gets above it.
+  EXPECT_GE(along.clears_at, 1.75);
+  EXPECT_LE(along.clears_at, 3.0);
 }
 
 TEST(PushOutcome, AGrownFootprintMovesARectanglesFacesOut)
