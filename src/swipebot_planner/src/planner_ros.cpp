@@ -158,6 +158,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_start_distance", s.push_start_distance);
   get("current_ratio", s.current_ratio);
   get("contact_current_ratio", s.contact_current_ratio);
+  get("contact_step_current", s.contact_step_current);
+  get("contact_step_tau", s.contact_step_tau);
   get("current_hold_time", s.current_hold_time);
   get("current_filter_tau", s.current_filter_tau);
   get("default_current_limit", s.default_current_limit);
@@ -1051,6 +1053,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     {
       obs.push_hazard = fragileAhead(*o, heading);
     }
+    // A rise of the current stops a push once per way: pushed this way again (no other face was left), it goes on.
+    obs.contact_step_check = !nearJammed(heading, jams_.jammed(obs.path_object));
   }
   obs.currents_valid = true;
   obs.current = std::max(std::abs(currents_.left), std::abs(currents_.right));
@@ -1128,6 +1132,14 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       jams_.avoid(id, heading);
       std::snprintf(jam, sizeof(jam), "push of object %u stopped", id);
     }
+  }
+  else if (decision_.contact_step)
+  {
+    // The current rose while the object was driven on: it met something and the robot pushes both (random:52, 58: a
+    // box pushed into a neighbour it hid, then wedged there and declared too heavy; random:93: into a vase). Not
+    // this way again while another is left; nothing reported.
+    jams_.avoid(decision_.pushed_object, heading);
+    std::snprintf(jam, sizeof(jam), "object %u ran into something", decision_.pushed_object);
   }
   else if (stalled && jams_.stalled(stalled->id, Eigen::Vector2d(stalled->centroid.x, stalled->centroid.y), &moved))
   {

@@ -66,6 +66,10 @@ std::string SupervisorParams::validate() const
   {
     return "contact_distance must be >= 0";
   }
+  if (!(contact_step_current >= 0.0) || !(contact_step_tau > 0.0))
+  {
+    return "contact_step_current must be >= 0, contact_step_tau > 0";
+  }
   if (!(back_off_distance >= 0.0) || !(back_off_speed > 0.0) || !(back_off_timeout > 0.0))
   {
     return "back_off_distance must be >= 0, back_off_speed and back_off_timeout > 0";
@@ -85,6 +89,8 @@ void PushSupervisor::reset()
   pushed_object_ = 0;
   over_since_ = -1.0;
   recoveries_ = 0;
+  contact_since_ = -1.0;
+  step_since_ = -1.0;
 }
 
 void PushSupervisor::resetProgress(const Observation& obs)
@@ -126,6 +132,51 @@ bool PushSupervisor::stalled(const Observation& obs)
   return obs.now - progress_time_ >= params_.progress_timeout;
 }
 
+bool PushSupervisor::contactStep(const Observation& obs, double dt, std::string* reason)
+{
+  if (!(params_.contact_step_current > 0.0) || !obs.currents_valid || !obs.driving ||
+      obs.object_gap > params_.contact_distance)
+  {
+    contact_since_ = -1.0;  // not driving the object on: its level is measured afresh when that begins
+    step_since_ = -1.0;
+    return false;
+  }
+  if (contact_since_ < 0.0)
+  {
+    contact_since_ = obs.now;
+    level_sum_ = 0.0;
+    level_count_ = 0;
+  }
+  if (obs.now - contact_since_ < params_.contact_step_tau)
+  {
+    // The object getting under way: its level is the mean of this first stretch.
+    level_sum_ += filtered_current_;
+    level_ = level_sum_ / ++level_count_;
+    return false;
+  }
+  if (filtered_current_ <= level_ + params_.contact_step_current)
+  {
+    step_since_ = -1.0;
+    level_ += dt / (params_.contact_step_tau + dt) * (filtered_current_ - level_);  // a slow rise is no step
+    return false;
+  }
+  if (step_since_ < 0.0)
+  {
+    step_since_ = obs.now;
+    step_peak_ = 0.0;
+  }
+  step_peak_ = std::max(step_peak_, filtered_current_);
+  if (!obs.contact_step_check || obs.now - step_since_ < params_.current_hold_time)
+  {
+    return false;
+  }
+  char text[128];
+  std::snprintf(text, sizeof(text), "current rose from %.1f A to %.1f A for %.1f s", level_, step_peak_,
+                obs.now - step_since_);
+  *reason = text;
+  return true;
+}
+
 double PushSupervisor::noProgressSince(const Observation& obs)
 {
   if (stalled(obs))
@@ -149,6 +200,8 @@ Decision PushSupervisor::backOff(const Observation& obs, const std::string& reas
   stuck_position_ = obs.position;
   stuck_time_ = obs.now;
   over_since_ = -1.0;
+  contact_since_ = -1.0;
+  step_since_ = -1.0;
   return d;
 }
 
@@ -222,6 +275,8 @@ Decision PushSupervisor::classify(const Observation& obs)
     over_since_ = -1.0;
     over_peak_ = 0.0;
     push_peak_current_ = 0.0;
+    contact_since_ = -1.0;
+    step_since_ = -1.0;
   }
   pushed_object_ = obs.path_object;
   d.mode = mode_ = Mode::kPushing;
@@ -319,6 +374,7 @@ Decision PushSupervisor::update(const Observation& obs)
         over_peak_ = 0.0;
       }
       over_peak_ = std::max(over_peak_, filtered_current_);
+      step_since_ = -1.0;  // a stall in the making: the limit's business
       if (obs.now - over_since_ >= params_.current_hold_time)
       {
         char reason[128];
@@ -330,6 +386,15 @@ Decision PushSupervisor::update(const Observation& obs)
     else
     {
       over_since_ = -1.0;
+      std::string reason;
+      if (contactStep(obs, dt, &reason))
+      {
+        // Driven on, the object met something and the robot now pushes both (a neighbour it hid from the camera,
+        // a vase behind a box): stop before it is wedged there. Nothing is known about its weight.
+        Decision d = backOff(obs, reason, false);
+        d.contact_step = true;
+        return d;
+      }
     }
     push_peak_current_ = std::max(push_peak_current_, filtered_current_);
     const double since = noProgressSince(obs);

@@ -48,6 +48,11 @@ struct SupervisorParams
   double contact_current_ratio = 0.5;  // a push that stalls for lack of progress with the filtered current never above
                                        //   this * limit during the push pressed against nothing (the robot stopped or
                                        //   turned in place): reported with Decision::pressed false
+  double contact_step_current = 0.5;   // A: a push (robot at the object, driving it on) whose filtered current rises
+                                       //   this far above the push's own level for current_hold_time ran the object
+  double contact_step_tau = 2.0;       //   into something (a neighbour it hides): stopped, nothing reported, while
+                                       //   Observation::contact_step_check. The level is the mean over the first tau s
+                                       //   of contact, then follows with time constant tau s (0 A = off)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -72,6 +77,8 @@ struct Observation
   Eigen::Vector2d position{ 0.0, 0.0 };  // m, map frame
   std::string push_hazard;               // non-empty while pushing: the push would drive the object towards something
                                          //   it must not touch (a fragile object); the supervisor backs off at once
+  bool contact_step_check = false;       // while pushing: a rise of the current above the push's level stops it
+                                         //   (the node: not when this way was stopped so before)
 };
 
 struct Decision
@@ -86,10 +93,11 @@ struct Decision
   uint32_t heavy_object = 0;
   bool pressed = true;  // with report_too_heavy: the push pressed the object (false: a stall for lack of progress with
                         //   the current never above contact_current_ratio * limit, its weight unknown)
-  bool oscillating = false;  // this cycle: the robot dithered in place approaching pushed_object (0 = none)
-  bool hazard = false;       // this cycle: the push of pushed_object stopped for Observation::push_hazard (reason)
-  std::string reason;        // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
-                             // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
+  bool oscillating = false;   // this cycle: the robot dithered in place approaching pushed_object (0 = none)
+  bool hazard = false;        // this cycle: the push of pushed_object stopped for Observation::push_hazard (reason)
+  bool contact_step = false;  // this cycle: the push of pushed_object stopped on a rise of the current (reason)
+  std::string reason;         // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
+                              // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
 };
 
 class PushSupervisor
@@ -126,6 +134,9 @@ private:
   bool stuck(const Observation& obs);
   /** True when not oscillation_distance away from where the oscillation clock started for oscillation_timeout. */
   bool oscillating(const Observation& obs);
+  /** True when, at the object and driving it on, the filtered current has stood contact_step_current above the
+   *  push's level for current_hold_time (reason set); follows the level otherwise. dt: s since the last update. */
+  bool contactStep(const Observation& obs, double dt, std::string* reason);
   /** Start time of the no-progress run that stalled (driving) or got stuck, -1 when neither. */
   double noProgressSince(const Observation& obs);
   Decision classify(const Observation& obs);
@@ -138,6 +149,12 @@ private:
   double over_since_ = -1.0;
   double over_peak_ = 0.0;
   double push_peak_current_ = 0.0;  // highest filtered current since this push began
+  double contact_since_ = -1.0;     // when the robot began driving the object on (contactStep), -1 = not
+  double level_ = 0.0;              // A: the push's current level (contactStep)
+  double level_sum_ = 0.0;          // ... summed over the first contact_step_tau s
+  int level_count_ = 0;
+  double step_since_ = -1.0;  // when the current rose above the level, -1 = not
+  double step_peak_ = 0.0;
   Eigen::Vector2d progress_position_{ 0.0, 0.0 };
   double progress_time_ = 0.0;
   Eigen::Vector2d stuck_position_{ 0.0, 0.0 };

@@ -183,6 +183,100 @@ TEST(PushSupervisor, AHazardAheadStopsThePushAtOnceWithoutAVerdict)
   EXPECT_FALSE(d.hazard);
 }
 
+namespace
+{
+/** The current of a 5.9 kg trash can pushed at 0.1 m/s in random:81 (session 19's recording): about 1.4 A, with a
+ *  single-sample spike to 2.0 A and a dip to 0.6 A every half second. */
+double trashCanCurrent(double t)
+{
+  const int sample = static_cast<int>(std::lround(t * 50.0)) % 25;
+  return sample == 5 ? 2.0 : sample == 17 ? 0.6 : 1.4;
+}
+
+/** Pushes at the object for duration s from *t with current(*t), the step check on (check); returns the first
+ *  decision that is not pushing, or the last one. */
+template <typename Current>
+Decision pushFor(PushSupervisor* sup, double* t, double* x, double duration, Current current, bool check = true)
+{
+  Decision d;
+  for (const double end = *t + duration; *t < end - 1e-9; *t += 0.02, *x += 0.002)
+  {
+    Observation o = pushingObs(*t, current(*t), *x);
+    o.contact_step_check = check;
+    d = sup->update(o);
+    if (d.mode != Mode::kPushing)
+    {
+      break;
+    }
+  }
+  return d;
+}
+}  // namespace
+
+TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerdict)
+{
+  // random:52 (session 18): a 3 kg box driven along the plan into a 4 kg neighbour it hid from the camera; the robot
+  // pushed both until they wedged and the box was declared too heavy. The rise when they met is the sign.
+  PushSupervisor sup;
+  double t = 0.0, x = 0.0;
+  Decision d = pushFor(&sup, &t, &x, 3.0, trashCanCurrent);
+  ASSERT_EQ(d.mode, Mode::kPushing) << "the spikes and dips of a steady push are no rise";
+  const double met = t;
+  d = pushFor(&sup, &t, &x, 1.5, [](double) { return 2.0; });
+  ASSERT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_TRUE(d.contact_step);
+  EXPECT_TRUE(d.reverse);
+  EXPECT_FALSE(d.report_too_heavy) << "nothing is known about its weight";
+  EXPECT_FALSE(d.hazard);
+  EXPECT_EQ(d.pushed_object, 7u);
+  EXPECT_GE(t - met, sup.params().current_hold_time);
+  EXPECT_LE(t - met, sup.params().current_hold_time + 0.4);
+  EXPECT_NE(d.reason.find("current rose from 1.4 A to 2.0 A"), std::string::npos) << d.reason;
+  // The same push with the check off (the node: this way was stopped so before) goes on.
+  PushSupervisor again;
+  t = 0.0;
+  x = 0.0;
+  pushFor(&again, &t, &x, 3.0, trashCanCurrent, false);
+  EXPECT_EQ(pushFor(
+                &again, &t, &x, 1.5, [](double) { return 2.0; }, false)
+                .mode,
+            Mode::kPushing);
+}
+
+TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
+{
+  // 1.4 A rising by 0.05 A/s for 20 s (a box turning against the wall it slides along): the level follows.
+  PushSupervisor slow;
+  double t = 0.0, x = 0.0;
+  pushFor(&slow, &t, &x, 3.0, trashCanCurrent);
+  const double t0 = t;
+  EXPECT_EQ(pushFor(&slow, &t, &x, 20.0, [t0](double now) { return trashCanCurrent(now) + 0.05 * (now - t0); }).mode,
+            Mode::kPushing);
+  // The object getting under way within the first contact_step_tau s of contact: part of the push's level.
+  PushSupervisor start;
+  t = 0.0;
+  x = 0.0;
+  pushFor(&start, &t, &x, 0.5, trashCanCurrent);
+  EXPECT_EQ(pushFor(&start, &t, &x, 5.0, [](double) { return 2.0; }).mode, Mode::kPushing);
+  // Driven into a wall, the current goes to the limit: a stall, judged as before (reported), not a rise.
+  PushSupervisor wall;
+  t = 0.0;
+  x = 0.0;
+  pushFor(&wall, &t, &x, 3.0, trashCanCurrent);
+  const Decision d = pushFor(&wall, &t, &x, 2.0, [](double) { return 7.9; });
+  ASSERT_EQ(d.mode, Mode::kBackingOff);
+  EXPECT_TRUE(d.report_too_heavy);
+  EXPECT_FALSE(d.contact_step);
+  // Off with contact_step_current 0.
+  SupervisorParams off;
+  off.contact_step_current = 0.0;
+  PushSupervisor none(off);
+  t = 0.0;
+  x = 0.0;
+  pushFor(&none, &t, &x, 3.0, trashCanCurrent);
+  EXPECT_EQ(pushFor(&none, &t, &x, 1.5, [](double) { return 2.0; }).mode, Mode::kPushing);
+}
+
 TEST(PushSupervisor, AStallAwayFromTheObjectIsNotTheObjects)
 {
   // paper_2, box against the wall: turning in behind it the robot scrapes the wall 0.43 m short of the box, in
