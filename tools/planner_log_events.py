@@ -24,6 +24,8 @@ EVENTS = {
     "jammed": "jammed after moving",
     "wedged": "wedged",
     "retry": "pushing it again another way",
+    "off_face": "off its faces instead",
+    "ran_into": "ran into something",
 }
 
 

@@ -147,10 +147,14 @@ bool PushSupervisor::contactStep(const Observation& obs, double dt, std::string*
     level_sum_ = 0.0;
     level_count_ = 0;
   }
-  if (obs.now - contact_since_ < params_.contact_step_tau)
+  const double since = obs.now - contact_since_;
+  if (since < params_.contact_step_tau)
   {
-    // The object getting under way: its level is the mean of this first stretch.
-    level_sum_ += filtered_current_;
+    return false;  // closing the last of contact_distance (0.2 m at 0.12 m/s), the object getting under way
+  }
+  if (since < 2.0 * params_.contact_step_tau)
+  {
+    level_sum_ += filtered_current_;  // the push's level: the mean of the next stretch
     level_ = level_sum_ / ++level_count_;
     return false;
   }

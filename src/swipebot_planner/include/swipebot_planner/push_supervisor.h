@@ -51,8 +51,9 @@ struct SupervisorParams
   double contact_step_current = 0.5;   // A: a push (robot at the object, driving it on) whose filtered current rises
                                        //   this far above the push's own level for current_hold_time ran the object
   double contact_step_tau = 2.0;       //   into something (a neighbour it hides): stopped, nothing reported, while
-                                       //   Observation::contact_step_check. The level is the mean over the first tau s
-                                       //   of contact, then follows with time constant tau s (0 A = off)
+                                       //   Observation::contact_step_check. The level is the mean over the second tau s
+                                       //   of contact (the first closes the gap), then follows with time constant tau s
+                                       //   (0 A = off)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -151,7 +152,7 @@ private:
   double push_peak_current_ = 0.0;  // highest filtered current since this push began
   double contact_since_ = -1.0;     // when the robot began driving the object on (contactStep), -1 = not
   double level_ = 0.0;              // A: the push's current level (contactStep)
-  double level_sum_ = 0.0;          // ... summed over the first contact_step_tau s
+  double level_sum_ = 0.0;          // ... summed over the second contact_step_tau s of contact
   int level_count_ = 0;
   double step_since_ = -1.0;  // when the current rose above the level, -1 = not
   double step_peak_ = 0.0;

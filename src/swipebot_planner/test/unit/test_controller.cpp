@@ -219,8 +219,10 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
   // pushed both until they wedged and the box was declared too heavy. The rise when they met is the sign.
   PushSupervisor sup;
   double t = 0.0, x = 0.0;
-  Decision d = pushFor(&sup, &t, &x, 3.0, trashCanCurrent);
-  ASSERT_EQ(d.mode, Mode::kPushing) << "the spikes and dips of a steady push are no rise";
+  // Closing the last 0.2 m at the robot's free-driving 0.3 A, then pressing it: the push's level is taken after.
+  Decision d = pushFor(&sup, &t, &x, 1.5, [](double) { return 0.3; });
+  d = pushFor(&sup, &t, &x, 4.0, trashCanCurrent);
+  ASSERT_EQ(d.mode, Mode::kPushing) << "the spikes and dips of a steady push are no rise, nor is the contact";
   const double met = t;
   d = pushFor(&sup, &t, &x, 1.5, [](double) { return 2.0; });
   ASSERT_EQ(d.mode, Mode::kBackingOff);
@@ -236,7 +238,7 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
   PushSupervisor again;
   t = 0.0;
   x = 0.0;
-  pushFor(&again, &t, &x, 3.0, trashCanCurrent, false);
+  pushFor(&again, &t, &x, 5.0, trashCanCurrent, false);
   EXPECT_EQ(pushFor(
                 &again, &t, &x, 1.5, [](double) { return 2.0; }, false)
                 .mode,
@@ -248,21 +250,32 @@ TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
   // 1.4 A rising by 0.05 A/s for 20 s (a box turning against the wall it slides along): the level follows.
   PushSupervisor slow;
   double t = 0.0, x = 0.0;
-  pushFor(&slow, &t, &x, 3.0, trashCanCurrent);
+  pushFor(&slow, &t, &x, 5.0, trashCanCurrent);
   const double t0 = t;
   EXPECT_EQ(pushFor(&slow, &t, &x, 20.0, [t0](double now) { return trashCanCurrent(now) + 0.05 * (now - t0); }).mode,
             Mode::kPushing);
-  // The object getting under way within the first contact_step_tau s of contact: part of the push's level.
+  // A rise before the level is taken (the object getting under way): part of the push's level.
   PushSupervisor start;
   t = 0.0;
   x = 0.0;
-  pushFor(&start, &t, &x, 0.5, trashCanCurrent);
-  EXPECT_EQ(pushFor(&start, &t, &x, 5.0, [](double) { return 2.0; }).mode, Mode::kPushing);
+  pushFor(&start, &t, &x, 2.5, trashCanCurrent);
+  EXPECT_EQ(pushFor(&start, &t, &x, 6.0, [](double) { return 2.0; }).mode, Mode::kPushing);
+  // Stopping (turning in place, held by the look-ahead check) starts the contact afresh: no level, no step.
+  PushSupervisor paused;
+  t = 0.0;
+  x = 0.0;
+  pushFor(&paused, &t, &x, 5.0, trashCanCurrent);
+  Observation turning = pushingObs(t, 0.3, x);
+  turning.driving = false;
+  turning.contact_step_check = true;
+  paused.update(turning);
+  t += 0.02;
+  EXPECT_EQ(pushFor(&paused, &t, &x, 3.0, [](double) { return 2.0; }).mode, Mode::kPushing);
   // Driven into a wall, the current goes to the limit: a stall, judged as before (reported), not a rise.
   PushSupervisor wall;
   t = 0.0;
   x = 0.0;
-  pushFor(&wall, &t, &x, 3.0, trashCanCurrent);
+  pushFor(&wall, &t, &x, 5.0, trashCanCurrent);
   const Decision d = pushFor(&wall, &t, &x, 2.0, [](double) { return 7.9; });
   ASSERT_EQ(d.mode, Mode::kBackingOff);
   EXPECT_TRUE(d.report_too_heavy);
@@ -273,7 +286,7 @@ TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
   PushSupervisor none(off);
   t = 0.0;
   x = 0.0;
-  pushFor(&none, &t, &x, 3.0, trashCanCurrent);
+  pushFor(&none, &t, &x, 5.0, trashCanCurrent);
   EXPECT_EQ(pushFor(&none, &t, &x, 1.5, [](double) { return 2.0; }).mode, Mode::kPushing);
 }
 
