@@ -124,7 +124,7 @@ contact_step_current: 0.5       # A: a push (robot at the object, driving it on)
                                 #   (a neighbour it hides from the camera, a vase behind a box): stopped and pushed
                                 #   another way, nothing reported; pushed that way again (no other face left) it goes
                                 #   on (0 = off). 5.9 kg trash can: about 1.4 A steady, samples 0.6-2.0 A
-contact_step_tau: 2.0           # s: the push's level is the mean current over the second contact_step_tau s with the
+contact_step_tau: 1.5           # s: the push's level is the mean current over the second contact_step_tau s with the
                                 #   rim within contact_distance and driving (the first closes the gap: 0.2 m at
                                 #   push_speed), then follows the current with this time constant (a slow rise is no step)
 progress_timeout: 4.0           # s: pushing without moving progress_distance in this time is a stall too

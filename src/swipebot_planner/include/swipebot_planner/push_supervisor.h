@@ -50,7 +50,7 @@ struct SupervisorParams
                                        //   turned in place): reported with Decision::pressed false
   double contact_step_current = 0.5;   // A: a push (robot at the object, driving it on) whose filtered current rises
                                        //   this far above the push's own level for current_hold_time ran the object
-  double contact_step_tau = 2.0;       //   into something (a neighbour it hides): stopped, nothing reported, while
+  double contact_step_tau = 1.5;       //   into something (a neighbour it hides): stopped, nothing reported, while
                                        //   Observation::contact_step_check. The level is the mean over the second tau s
                                        //   of contact (the first closes the gap), then follows with time constant tau s
                                        //   (0 A = off)
