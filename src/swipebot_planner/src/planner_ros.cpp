@@ -901,7 +901,12 @@ bool PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
     return false;
   }
   jams_.avoid(object.id, ahead);
-  push_dirs_.erase(object.id);
+  // The side with room is the push from now on (alignPush lines up for it). Erasing the direction for alignPush to
+  // choose again took the side the plan leans to instead, and with the robot still heading the old way the next
+  // cycle redirected again: random:93 (session 19) flipped between the two sides 14 times in 0.9 s, next to a vase
+  // the robot then touched.
+  push_dirs_[object.id] = other;
+  latched_since_[object.id] = { other, ros::Time::now() };
   lined_up_.erase(object.id);
   force_replan_ = true;
   ROS_INFO("planner: object %u %s, pushing it (%.2f, %.2f) instead", object.id, why, other.x(), other.y());
@@ -1099,10 +1104,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         redirectPush(*o, ahead, why);
       }
       else if (driving_on && !(onto_goal_.count(o->id) && onto_goal_[o->id].dot(heading) > kCos45) &&
-               pushedOntoGoal(*o, heading))
+               !(push_dirs_.count(o->id) && push_dirs_[o->id].dot(heading) <= kCos45) && pushedOntoGoal(*o, heading))
       {
         // Pushed on, it would come to rest on the goal (random:51, 58, 88, 89: "goal in an obstacle" with the
-        // object 0.2-0.5 m from the goal): off to the side instead, once per direction.
+        // object 0.2-0.5 m from the goal): off to the side instead, once per direction. Not while the robot still
+        // turns to a direction chosen another way (the redirect's own, above): that heading is not the push.
         if (!redirectPush(*o, heading, "pushed onto the goal"))
         {
           onto_goal_[o->id] = heading;
