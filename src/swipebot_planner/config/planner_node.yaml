@@ -124,9 +124,11 @@ contact_step_current: 0.5       # A: a push (robot at the object, driving it on)
                                 #   (a neighbour it hides from the camera, a vase behind a box): stopped and pushed
                                 #   another way, nothing reported; pushed that way again (no other face left) it goes
                                 #   on (0 = off). 5.9 kg trash can: about 1.4 A steady, samples 0.6-2.0 A
-contact_step_tau: 1.5           # s: the push's level is the mean current over the second contact_step_tau s with the
-                                #   rim within contact_distance and driving (the first closes the gap: 0.2 m at
-                                #   push_speed), then follows the current with this time constant (a slow rise is no step)
+contact_step_tau: 1.5           # s: the push's level is the mean current over its first contact_step_tau s under way
+                                #   (driving, the rim within contact_distance, the object's centroid 0.1 m from where
+                                #   it was when the rim came that near: the gap is closed at the free-driving current),
+                                #   then follows the current with this time constant while within half a step of it
+                                #   (a slow rise is no step; a step does not carry the level along)
 progress_timeout: 4.0           # s: pushing without moving progress_distance in this time is a stall too
 progress_distance: 0.05         # m
 stuck_timeout: 8.0              # s: following, approaching or pushing without moving progress_distance in this long,

@@ -1044,6 +1044,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     if (const swipebot_msgs::SemanticObject* o = findObject(entry.object_id))
     {
       obs.object_gap = std::max(0.0, distanceToPolygon(robot, fromMsg(*o).footprint) - config_.grid.robot_radius);
+      obs.object_valid = true;
+      obs.object_centroid = Eigen::Vector2d(o->centroid.x, o->centroid.y);
     }
   }
   obs.driving = std::abs(last_cmd_.linear) > 0.02;

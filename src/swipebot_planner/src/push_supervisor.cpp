@@ -134,7 +134,7 @@ bool PushSupervisor::stalled(const Observation& obs)
 
 bool PushSupervisor::contactStep(const Observation& obs, double dt, std::string* reason)
 {
-  if (!(params_.contact_step_current > 0.0) || !obs.currents_valid || !obs.driving ||
+  if (!(params_.contact_step_current > 0.0) || !obs.currents_valid || !obs.driving || !obs.object_valid ||
       obs.object_gap > params_.contact_distance)
   {
     contact_since_ = -1.0;  // not driving the object on: its level is measured afresh when that begins
@@ -144,24 +144,35 @@ bool PushSupervisor::contactStep(const Observation& obs, double dt, std::string*
   if (contact_since_ < 0.0)
   {
     contact_since_ = obs.now;
+    contact_object_ = obs.object_centroid;
+    level_since_ = -1.0;
+  }
+  if (level_since_ < 0.0)
+  {
+    // Closing the last of contact_distance at the free-driving current: the object is pressed once it moves.
+    if ((obs.object_centroid - contact_object_).norm() < kUnderWay)
+    {
+      return false;
+    }
+    level_since_ = obs.now;
     level_sum_ = 0.0;
     level_count_ = 0;
   }
-  const double since = obs.now - contact_since_;
-  if (since < params_.contact_step_tau)
+  if (obs.now - level_since_ < params_.contact_step_tau)
   {
-    return false;  // closing the last of contact_distance (0.2 m at 0.12 m/s), the object getting under way
-  }
-  if (since < 2.0 * params_.contact_step_tau)
-  {
-    level_sum_ += filtered_current_;  // the push's level: the mean of the next stretch
+    level_sum_ += filtered_current_;  // the push's level: the mean of its first stretch under way
     level_ = level_sum_ / ++level_count_;
     return false;
+  }
+  if (filtered_current_ <= level_ + 0.5 * params_.contact_step_current)
+  {
+    // A slow rise is no step: within half a step of the level, the level follows. Beyond, it stands, so that the
+    // climb of a step does not carry it along.
+    level_ += dt / (params_.contact_step_tau + dt) * (filtered_current_ - level_);
   }
   if (filtered_current_ <= level_ + params_.contact_step_current)
   {
     step_since_ = -1.0;
-    level_ += dt / (params_.contact_step_tau + dt) * (filtered_current_ - level_);  // a slow rise is no step
     return false;
   }
   if (step_since_ < 0.0)

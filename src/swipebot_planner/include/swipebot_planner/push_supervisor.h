@@ -51,9 +51,9 @@ struct SupervisorParams
   double contact_step_current = 0.5;   // A: a push (robot at the object, driving it on) whose filtered current rises
                                        //   this far above the push's own level for current_hold_time ran the object
   double contact_step_tau = 1.5;       //   into something (a neighbour it hides): stopped, nothing reported, while
-                                       //   Observation::contact_step_check. The level is the mean over the second tau s
-                                       //   of contact (the first closes the gap), then follows with time constant tau s
-                                       //   (0 A = off)
+                                       //   Observation::contact_step_check. The level is the mean over the first tau s
+                                       //   after the object got under way (its centroid moved 0.1 m since the rim came
+                                       //   within contact_distance), then follows with time constant tau s (0 A = off)
   double back_off_distance = 0.4;      // m reversed after an aborted push
   double back_off_speed = 0.15;        // m/s
   double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
@@ -80,6 +80,8 @@ struct Observation
                                          //   it must not touch (a fragile object); the supervisor backs off at once
   bool contact_step_check = false;       // while pushing: a rise of the current above the push's level stops it
                                          //   (the node: not when this way was stopped so before)
+  bool object_valid = false;             // object_centroid is the tracked centroid of path_object
+  Eigen::Vector2d object_centroid{ 0.0, 0.0 };  // m, map frame
 };
 
 struct Decision
@@ -136,7 +138,9 @@ private:
   /** True when not oscillation_distance away from where the oscillation clock started for oscillation_timeout. */
   bool oscillating(const Observation& obs);
   /** True when, at the object and driving it on, the filtered current has stood contact_step_current above the
-   *  push's level for current_hold_time (reason set); follows the level otherwise. dt: s since the last update. */
+   *  push's level for current_hold_time (reason set); takes and follows the level otherwise (from when the object,
+   *  pressed, got under way: the last of contact_distance is closed at the free-driving current). dt: s since the
+   *  last update. */
   bool contactStep(const Observation& obs, double dt, std::string* reason);
   /** Start time of the no-progress run that stalled (driving) or got stuck, -1 when neither. */
   double noProgressSince(const Observation& obs);
@@ -149,10 +153,13 @@ private:
   uint32_t pushed_object_ = 0;
   double over_since_ = -1.0;
   double over_peak_ = 0.0;
-  double push_peak_current_ = 0.0;  // highest filtered current since this push began
-  double contact_since_ = -1.0;     // when the robot began driving the object on (contactStep), -1 = not
-  double level_ = 0.0;              // A: the push's current level (contactStep)
-  double level_sum_ = 0.0;          // ... summed over the second contact_step_tau s of contact
+  double push_peak_current_ = 0.0;              // highest filtered current since this push began
+  static constexpr double kUnderWay = 0.1;      // m the object's centroid moves once the robot presses it (contactStep)
+  double contact_since_ = -1.0;                 // when the robot began driving the object on (contactStep), -1 = not
+  Eigen::Vector2d contact_object_{ 0.0, 0.0 };  // the object's centroid then
+  double level_since_ = -1.0;                   // when it got under way (moved kUnderWay), -1 = not yet
+  double level_ = 0.0;                          // A: the push's current level (contactStep)
+  double level_sum_ = 0.0;                      // ... summed over its first contact_step_tau s under way
   int level_count_ = 0;
   double step_since_ = -1.0;  // when the current rose above the level, -1 = not
   double step_peak_ = 0.0;

@@ -193,16 +193,28 @@ double trashCanCurrent(double t)
   return sample == 5 ? 2.0 : sample == 17 ? 0.6 : 1.4;
 }
 
-/** Pushes at the object for duration s from *t with current(*t), the step check on (check); returns the first
- *  decision that is not pushing, or the last one. */
+/** A push as the supervisor sees it: time, the robot's x, the pushed object's centroid x (it moves with the robot
+ *  once pressed). */
+struct PushRun
+{
+  double t = 0.0, x = 0.0, object = 0.6;
+};
+
+/** Pushes for duration s with current(t), the step check on (check), the object moving with the robot (moving) or
+ *  standing (the robot closing the last of the gap, or pressing what does not move); returns the first decision
+ *  that is not pushing, or the last one. */
 template <typename Current>
-Decision pushFor(PushSupervisor* sup, double* t, double* x, double duration, Current current, bool check = true)
+Decision pushFor(PushSupervisor* sup, PushRun* run, double duration, Current current, bool check = true,
+                 bool moving = true)
 {
   Decision d;
-  for (const double end = *t + duration; *t < end - 1e-9; *t += 0.02, *x += 0.002)
+  for (const double end = run->t + duration; run->t < end - 1e-9; run->t += 0.02, run->x += 0.002)
   {
-    Observation o = pushingObs(*t, current(*t), *x);
+    run->object += moving ? 0.002 : 0.0;
+    Observation o = pushingObs(run->t, current(run->t), run->x);
     o.contact_step_check = check;
+    o.object_valid = true;
+    o.object_centroid = Eigen::Vector2d(run->object, 0.0);
     d = sup->update(o);
     if (d.mode != Mode::kPushing)
     {
@@ -211,6 +223,9 @@ Decision pushFor(PushSupervisor* sup, double* t, double* x, double duration, Cur
   }
   return d;
 }
+
+const auto kFreeDriving = [](double) { return 0.3; };
+const auto kTwoObjects = [](double) { return 2.0; };
 }  // namespace
 
 TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerdict)
@@ -218,76 +233,78 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
   // random:52 (session 18): a 3 kg box driven along the plan into a 4 kg neighbour it hid from the camera; the robot
   // pushed both until they wedged and the box was declared too heavy. The rise when they met is the sign.
   PushSupervisor sup;
-  double t = 0.0, x = 0.0;
-  // Closing the last 0.2 m at the robot's free-driving 0.3 A, then pressing it: the push's level is taken after.
-  Decision d = pushFor(&sup, &t, &x, 1.5, [](double) { return 0.3; });
-  d = pushFor(&sup, &t, &x, 4.0, trashCanCurrent);
-  ASSERT_EQ(d.mode, Mode::kPushing) << "the spikes and dips of a steady push are no rise, nor is the contact";
-  const double met = t;
-  d = pushFor(&sup, &t, &x, 1.5, [](double) { return 2.0; });
+  PushRun run;
+  // Closing the last 0.2 m at the free-driving 0.3 A (the object standing), then pressing it: under way.
+  Decision d = pushFor(&sup, &run, 1.5, kFreeDriving, true, false);
+  d = pushFor(&sup, &run, 4.0, trashCanCurrent);
+  ASSERT_EQ(d.mode, Mode::kPushing) << "the spikes and dips of a steady push are no rise, nor is pressing it";
+  const double met = run.t;
+  d = pushFor(&sup, &run, 1.5, kTwoObjects);
   ASSERT_EQ(d.mode, Mode::kBackingOff);
   EXPECT_TRUE(d.contact_step);
   EXPECT_TRUE(d.reverse);
   EXPECT_FALSE(d.report_too_heavy) << "nothing is known about its weight";
   EXPECT_FALSE(d.hazard);
   EXPECT_EQ(d.pushed_object, 7u);
-  EXPECT_GE(t - met, sup.params().current_hold_time);
-  EXPECT_LE(t - met, sup.params().current_hold_time + 0.4);
+  EXPECT_GE(run.t - met, sup.params().current_hold_time);
+  EXPECT_LE(run.t - met, sup.params().current_hold_time + 0.4);
   EXPECT_NE(d.reason.find("current rose from 1.4 A to 2.0 A"), std::string::npos) << d.reason;
   // The same push with the check off (the node: this way was stopped so before) goes on.
   PushSupervisor again;
-  t = 0.0;
-  x = 0.0;
-  pushFor(&again, &t, &x, 5.0, trashCanCurrent, false);
-  EXPECT_EQ(pushFor(
-                &again, &t, &x, 1.5, [](double) { return 2.0; }, false)
-                .mode,
-            Mode::kPushing);
+  PushRun second;
+  pushFor(&again, &second, 1.5, kFreeDriving, false, false);
+  pushFor(&again, &second, 4.0, trashCanCurrent, false);
+  EXPECT_EQ(pushFor(&again, &second, 1.5, kTwoObjects, false).mode, Mode::kPushing);
 }
 
 TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
 {
   // 1.4 A rising by 0.05 A/s for 20 s (a box turning against the wall it slides along): the level follows.
   PushSupervisor slow;
-  double t = 0.0, x = 0.0;
-  pushFor(&slow, &t, &x, 5.0, trashCanCurrent);
-  const double t0 = t;
-  EXPECT_EQ(pushFor(&slow, &t, &x, 20.0, [t0](double now) { return trashCanCurrent(now) + 0.05 * (now - t0); }).mode,
+  PushRun run;
+  pushFor(&slow, &run, 4.0, trashCanCurrent);
+  const double t0 = run.t;
+  EXPECT_EQ(pushFor(&slow, &run, 20.0, [t0](double now) { return trashCanCurrent(now) + 0.05 * (now - t0); }).mode,
             Mode::kPushing);
-  // A rise before the level is taken (the object getting under way): part of the push's level.
+  // Pressing an object that does not move yet (the current rising from the free-driving level as the robot takes
+  // the load): no level before it is under way, so no rise; its level is taken once it moves.
   PushSupervisor start;
-  t = 0.0;
-  x = 0.0;
-  pushFor(&start, &t, &x, 2.5, trashCanCurrent);
-  EXPECT_EQ(pushFor(&start, &t, &x, 6.0, [](double) { return 2.0; }).mode, Mode::kPushing);
+  run = PushRun();
+  pushFor(&start, &run, 2.0, kFreeDriving, true, false);
+  EXPECT_EQ(pushFor(&start, &run, 3.0, kTwoObjects, true, false).mode, Mode::kPushing);
+  EXPECT_EQ(pushFor(&start, &run, 6.0, kTwoObjects).mode, Mode::kPushing);
   // Stopping (turning in place, held by the look-ahead check) starts the contact afresh: no level, no step.
   PushSupervisor paused;
-  t = 0.0;
-  x = 0.0;
-  pushFor(&paused, &t, &x, 5.0, trashCanCurrent);
-  Observation turning = pushingObs(t, 0.3, x);
+  run = PushRun();
+  pushFor(&paused, &run, 4.0, trashCanCurrent);
+  Observation turning = pushingObs(run.t, 0.3, run.x);
   turning.driving = false;
   turning.contact_step_check = true;
   paused.update(turning);
-  t += 0.02;
-  EXPECT_EQ(pushFor(&paused, &t, &x, 3.0, [](double) { return 2.0; }).mode, Mode::kPushing);
+  run.t += 0.02;
+  EXPECT_EQ(pushFor(&paused, &run, 1.6, kTwoObjects).mode, Mode::kPushing);
   // Driven into a wall, the current goes to the limit: a stall, judged as before (reported), not a rise.
   PushSupervisor wall;
-  t = 0.0;
-  x = 0.0;
-  pushFor(&wall, &t, &x, 5.0, trashCanCurrent);
-  const Decision d = pushFor(&wall, &t, &x, 2.0, [](double) { return 7.9; });
+  run = PushRun();
+  pushFor(&wall, &run, 4.0, trashCanCurrent);
+  const Decision d = pushFor(&wall, &run, 2.0, [](double) { return 7.9; });
   ASSERT_EQ(d.mode, Mode::kBackingOff);
   EXPECT_TRUE(d.report_too_heavy);
   EXPECT_FALSE(d.contact_step);
-  // Off with contact_step_current 0.
+  // Off with contact_step_current 0, and without the object's centroid.
   SupervisorParams off;
   off.contact_step_current = 0.0;
   PushSupervisor none(off);
-  t = 0.0;
-  x = 0.0;
-  pushFor(&none, &t, &x, 5.0, trashCanCurrent);
-  EXPECT_EQ(pushFor(&none, &t, &x, 1.5, [](double) { return 2.0; }).mode, Mode::kPushing);
+  run = PushRun();
+  pushFor(&none, &run, 4.0, trashCanCurrent);
+  EXPECT_EQ(pushFor(&none, &run, 1.5, kTwoObjects).mode, Mode::kPushing);
+  PushSupervisor blind;
+  for (double t = 0.0; t < 8.0; t += 0.02)
+  {
+    Observation o = pushingObs(t, t < 5.0 ? 1.4 : 2.0, 0.1 * t);
+    o.contact_step_check = true;  // object_valid false: no tracked object to see under way
+    ASSERT_EQ(blind.update(o).mode, Mode::kPushing) << t;
+  }
 }
 
 TEST(PushSupervisor, AStallAwayFromTheObjectIsNotTheObjects)
