@@ -119,11 +119,13 @@ current_filter_tau: 0.1         # s, first-order low-pass time constant of the c
 default_current_limit: 8.0      # A, used when /wheel_currents reports no positive limit
 contact_current_ratio: 0.5      # a push that stalls for lack of progress (not current) with the filtered current never
                                 #   above this * limit in the push pressed nothing: a jam, not too heavy (push_max_jams)
-contact_step_current: 0.5       # A: a push (robot at the object, driving it on) whose filtered current stands this far
+contact_step_current: 0.0       # A: a push (robot at the object, driving it on) whose filtered current stands this far
                                 #   above the push's own level for current_hold_time has run the object into something
                                 #   (a neighbour it hides from the camera, a vase behind a box): stopped and pushed
                                 #   another way, nothing reported; pushed that way again (no other face left) it goes
-                                #   on (0 = off). 5.9 kg trash can: about 1.4 A steady, samples 0.6-2.0 A
+                                #   on. 0 = off, the default: at 0.5 A it fired in 7 of corridors 50-99 (session 19),
+                                #   3 of which the batch without it had reached and it failed, none the other way.
+                                #   5.9 kg trash can: about 1.4 A steady, samples 0.6-2.0 A
 contact_step_tau: 1.5           # s: the push's level is the mean current over its first contact_step_tau s under way
                                 #   (driving, the rim within contact_distance, the object's centroid 0.1 m from where
                                 #   it was when the rim came that near: the gap is closed at the free-driving current),

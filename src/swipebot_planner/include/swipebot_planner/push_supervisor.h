@@ -48,15 +48,16 @@ struct SupervisorParams
   double contact_current_ratio = 0.5;  // a push that stalls for lack of progress with the filtered current never above
                                        //   this * limit during the push pressed against nothing (the robot stopped or
                                        //   turned in place): reported with Decision::pressed false
-  double contact_step_current = 0.5;   // A: a push (robot at the object, driving it on) whose filtered current rises
+  double contact_step_current = 0.0;   // A: a push (robot at the object, driving it on) whose filtered current rises
                                        //   this far above the push's own level for current_hold_time ran the object
   double contact_step_tau = 1.5;       //   into something (a neighbour it hides): stopped, nothing reported, while
                                        //   Observation::contact_step_check. The level is the mean over the first tau s
                                        //   after the object got under way (its centroid moved 0.1 m since the rim came
-                                       //   within contact_distance), then follows with time constant tau s (0 A = off)
-  double back_off_distance = 0.4;      // m reversed after an aborted push
-  double back_off_speed = 0.15;        // m/s
-  double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
+                                  //   within contact_distance), then follows with time constant tau s (0 A = off, the
+                                  //   default: with 0.5 A, corridors 50-99 lost 3 runs where it fired, gained none)
+  double back_off_distance = 0.4;  // m reversed after an aborted push
+  double back_off_speed = 0.15;    // m/s
+  double back_off_timeout = 5.0;   // s: give up reversing (e.g. blocked behind) after this
   std::string validate() const;
 };
 

@@ -224,6 +224,14 @@ Decision pushFor(PushSupervisor* sup, PushRun* run, double duration, Current cur
   return d;
 }
 
+/** The supervisor with the rise check on (contact_step_current 0.5 A; off by default). */
+SupervisorParams stepOn()
+{
+  SupervisorParams p;
+  p.contact_step_current = 0.5;
+  return p;
+}
+
 const auto kFreeDriving = [](double) { return 0.3; };
 const auto kTwoObjects = [](double) { return 2.0; };
 }  // namespace
@@ -232,7 +240,7 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
 {
   // random:52 (session 18): a 3 kg box driven along the plan into a 4 kg neighbour it hid from the camera; the robot
   // pushed both until they wedged and the box was declared too heavy. The rise when they met is the sign.
-  PushSupervisor sup;
+  PushSupervisor sup(stepOn());
   PushRun run;
   // Closing the last 0.2 m at the free-driving 0.3 A (the object standing), then pressing it: under way.
   Decision d = pushFor(&sup, &run, 1.5, kFreeDriving, true, false);
@@ -250,7 +258,7 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
   EXPECT_LE(run.t - met, sup.params().current_hold_time + 0.4);
   EXPECT_NE(d.reason.find("current rose from 1.4 A to 2.0 A"), std::string::npos) << d.reason;
   // The same push with the check off (the node: this way was stopped so before) goes on.
-  PushSupervisor again;
+  PushSupervisor again(stepOn());
   PushRun second;
   pushFor(&again, &second, 1.5, kFreeDriving, false, false);
   pushFor(&again, &second, 4.0, trashCanCurrent, false);
@@ -260,7 +268,7 @@ TEST(PushSupervisor, ACurrentRiseWhileDrivingTheObjectOnStopsThePushWithoutAVerd
 TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
 {
   // 1.4 A rising by 0.05 A/s for 20 s (a box turning against the wall it slides along): the level follows.
-  PushSupervisor slow;
+  PushSupervisor slow(stepOn());
   PushRun run;
   pushFor(&slow, &run, 4.0, trashCanCurrent);
   const double t0 = run.t;
@@ -268,13 +276,13 @@ TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
             Mode::kPushing);
   // Pressing an object that does not move yet (the current rising from the free-driving level as the robot takes
   // the load): no level before it is under way, so no rise; its level is taken once it moves.
-  PushSupervisor start;
+  PushSupervisor start(stepOn());
   run = PushRun();
   pushFor(&start, &run, 2.0, kFreeDriving, true, false);
   EXPECT_EQ(pushFor(&start, &run, 3.0, kTwoObjects, true, false).mode, Mode::kPushing);
   EXPECT_EQ(pushFor(&start, &run, 6.0, kTwoObjects).mode, Mode::kPushing);
   // Stopping (turning in place, held by the look-ahead check) starts the contact afresh: no level, no step.
-  PushSupervisor paused;
+  PushSupervisor paused(stepOn());
   run = PushRun();
   pushFor(&paused, &run, 4.0, trashCanCurrent);
   Observation turning = pushingObs(run.t, 0.3, run.x);
@@ -284,21 +292,19 @@ TEST(PushSupervisor, ASlowRiseARiseAsThePushBeginsAndAStallAreNoCurrentRise)
   run.t += 0.02;
   EXPECT_EQ(pushFor(&paused, &run, 1.6, kTwoObjects).mode, Mode::kPushing);
   // Driven into a wall, the current goes to the limit: a stall, judged as before (reported), not a rise.
-  PushSupervisor wall;
+  PushSupervisor wall(stepOn());
   run = PushRun();
   pushFor(&wall, &run, 4.0, trashCanCurrent);
   const Decision d = pushFor(&wall, &run, 2.0, [](double) { return 7.9; });
   ASSERT_EQ(d.mode, Mode::kBackingOff);
   EXPECT_TRUE(d.report_too_heavy);
   EXPECT_FALSE(d.contact_step);
-  // Off with contact_step_current 0, and without the object's centroid.
-  SupervisorParams off;
-  off.contact_step_current = 0.0;
-  PushSupervisor none(off);
+  // Off with contact_step_current 0 (the default), and without the object's centroid.
+  PushSupervisor none;
   run = PushRun();
   pushFor(&none, &run, 4.0, trashCanCurrent);
   EXPECT_EQ(pushFor(&none, &run, 1.5, kTwoObjects).mode, Mode::kPushing);
-  PushSupervisor blind;
+  PushSupervisor blind(stepOn());
   for (double t = 0.0; t < 8.0; t += 0.02)
   {
     Observation o = pushingObs(t, t < 5.0 ? 1.4 : 2.0, 0.1 * t);
