@@ -51,13 +51,14 @@ struct SupervisorParams
   double contact_step_current = 0.0;   // A: a push (robot at the object, driving it on) whose filtered current rises
                                        //   this far above the push's own level for current_hold_time ran the object
   double contact_step_tau = 1.5;       //   into something (a neighbour it hides): stopped, nothing reported, while
-                                       //   Observation::contact_step_check. The level is the mean over the first tau s
-                                       //   after the object got under way (its centroid moved 0.1 m since the rim came
-                                  //   within contact_distance), then follows with time constant tau s (0 A = off, the
-                                  //   default: with 0.5 A, corridors 50-99 lost 3 runs where it fired, gained none)
-  double back_off_distance = 0.4;  // m reversed after an aborted push
-  double back_off_speed = 0.15;    // m/s
-  double back_off_timeout = 5.0;   // s: give up reversing (e.g. blocked behind) after this
+                                       //   Observation::contact_step_check. The level: the mean over the first tau
+                                       //   s after the object got under way (its centroid 0.1 m from where it was
+                                       //   when the rim came within contact_distance), then following the current
+                                       //   with time constant tau s. 0 A = off, the default: at 0.5 A, corridors
+                                       //   50-99 lost 3 runs where it fired and gained none (session 19)
+  double back_off_distance = 0.4;      // m reversed after an aborted push
+  double back_off_speed = 0.15;        // m/s
+  double back_off_timeout = 5.0;       // s: give up reversing (e.g. blocked behind) after this
   std::string validate() const;
 };
 
