@@ -625,6 +625,37 @@ Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vec
              : direction;
 }
 
+bool redirectSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& ahead,
+                  const Eigen::Vector2d& side, double sweep_distance, double margin, double reach, double min_room,
+                  const std::vector<std::vector<Eigen::Vector2d>>& others, const std::vector<Eigen::Vector2d>& jammed,
+                  const std::function<bool(const Eigen::Vector2d&)>& standable, Eigen::Vector2d* out)
+{
+  if (side.dot(ahead) > kCos45)
+  {
+    return false;  // not another way
+  }
+  std::vector<Eigen::Vector2d> sides = { side };
+  if (side.dot(ahead) >= -kCos45)  // a side face: its opposite is the other side, the roomier one first
+  {
+    const Eigen::Vector2d first = roomierSide(grid, footprint, side, reach, others, jammed);
+    sides = { first };
+    if (!nearJammed(-first, jammed))
+    {
+      sides.push_back(-first);
+    }
+  }
+  for (const Eigen::Vector2d& d : sides)
+  {
+    if (sweepClear(grid, footprint, d, sweep_distance, margin) &&
+        pushRoom(grid, footprint, d, reach, others) >= min_room && standable(d))
+    {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction)
 {
   PushLine line;

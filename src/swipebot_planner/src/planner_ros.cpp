@@ -871,32 +871,34 @@ bool PlannerRos::pushedOntoGoal(const swipebot_msgs::SemanticObject& object, con
 }
 
 bool PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead,
-                              const char* why)
+                              const Eigen::Vector2d& robot, const char* why)
 {
   // The push drives the object ahead of the robot instead of out of the way (pushed push_redirect_distance with the
-  // plan still through it, or onto the goal). Push it another way if another face (the side with more room) pushes
-  // clear and has push_jam_distance of room (not the wall right beside it); otherwise carry on.
+  // plan still through it, or onto the goal). Push it another way if another face (the side with more room, else the
+  // other side) pushes clear, has push_jam_distance of room (not the wall right beside it) and a place behind it the
+  // robot can get to; otherwise carry on.
   const MovableObject movable = fromMsg(object);
   std::vector<Eigen::Vector2d> excluded = jams_.jammed(object.id);
   excluded.push_back(ahead);
-  Eigen::Vector2d other;
+  Eigen::Vector2d side;
   const NodeParams& n = config_.node;
-  if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &other, n.push_sweep_distance,
-                     config_.grid.footprint_margin, excluded) ||
-      other.dot(ahead) > kCos45)
+  if (!pushDirection(grid_, path_, object.id, movable.footprint, n.push_snap_angle, &side, n.push_sweep_distance,
+                     config_.grid.footprint_margin, excluded))
   {
     return false;
   }
-  // pushDirection leans to the side the plan leans to; a sideways push goes to the side with room (not the wall or
-  // another object right beside it), and needs push_jam_distance of it.
-  const auto others = otherFootprints(object.id);
-  const double reach = 2.0 * n.push_sweep_distance;
-  if (other.dot(ahead) >= -kCos45)  // a side face: its opposite is the other side
+  const auto standable = [&](const Eigen::Vector2d& direction)
   {
-    other = roomierSide(grid_, movable.footprint, other, reach, others, excluded);
-  }
-  if (!sweepClear(grid_, movable.footprint, other, n.push_sweep_distance, config_.grid.footprint_margin) ||
-      pushRoom(grid_, movable.footprint, other, reach, others) < n.push_jam_distance)
+    const PrePush pre = prePushPose(grid_, pushLine(movable.footprint, direction), config_.grid.robot_radius,
+                                    n.push_run_up, n.push_wall_clearance);
+    Path approach;
+    return pre.free && planPath(&approach_planner_, robot, pre.run_up, &approach) == PlanStatus::kSuccess &&
+           (approach.back() - pre.run_up).norm() <= 1e-6;
+  };
+  Eigen::Vector2d other;
+  if (!redirectSide(grid_, movable.footprint, ahead, side, n.push_sweep_distance, config_.grid.footprint_margin,
+                    2.0 * n.push_sweep_distance, n.push_jam_distance, otherFootprints(object.id), excluded, standable,
+                    &other))
   {
     return false;
   }
@@ -1103,7 +1105,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       else if (jams_.movedFar(o->id, centroid, config_.node.push_redirect_distance, &ahead))
       {
         std::snprintf(why, sizeof(why), "pushed %.1f m and still on the plan", config_.node.push_redirect_distance);
-        redirectPush(*o, ahead, why);
+        redirectPush(*o, ahead, robot, why);
       }
       else if (driving_on && !(onto_goal_.count(o->id) && onto_goal_[o->id].dot(heading) > kCos45) &&
                !(push_dirs_.count(o->id) && push_dirs_[o->id].dot(heading) <= kCos45) && pushedOntoGoal(*o, heading))
@@ -1111,7 +1113,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         // Pushed on, it would come to rest on the goal (random:51, 58, 88, 89: "goal in an obstacle" with the
         // object 0.2-0.5 m from the goal): off to the side instead, once per direction. Not while the robot still
         // turns to a direction chosen another way (the redirect's own, above): that heading is not the push.
-        if (!redirectPush(*o, heading, "pushed onto the goal"))
+        if (!redirectPush(*o, heading, robot, "pushed onto the goal"))
         {
           onto_goal_[o->id] = heading;
         }

@@ -2,6 +2,7 @@
 // object zone along a path, and the look-ahead collision check.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -169,6 +170,21 @@ Eigen::Vector2d roomierSide(const SearchGrid& grid, const std::vector<Eigen::Vec
                             const Eigen::Vector2d& direction, double max_distance,
                             const std::vector<std::vector<Eigen::Vector2d>>& others,
                             const std::vector<Eigen::Vector2d>& jammed = {});
+
+/**
+ * The push that takes footprint off the way once driving it on along ahead (unit) is a mistake (pushed
+ * push_redirect_distance with the plan still through it, or onto the goal): side, another face (unit, not within 45
+ * degrees of ahead), or for a side face the other side, the roomier first (roomierSide up to reach m, meeting none of
+ * others). A side is taken when it sweeps clear for sweep_distance (sweepClear, margin), has min_room (m) of room
+ * (pushRoom) and standable(direction) holds: the robot can get to where it stands behind it (random:98, session 19:
+ * the side with room needed the robot beyond the wall, the line-up found no path to it four times and the robot
+ * pushed the box on along the plan, onto the goal). The other side is not tried within 45 degrees of one of jammed.
+ * False when neither side is taken (the push carries on).
+ */
+bool redirectSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& ahead,
+                  const Eigen::Vector2d& side, double sweep_distance, double margin, double reach, double min_room,
+                  const std::vector<std::vector<Eigen::Vector2d>>& others, const std::vector<Eigen::Vector2d>& jammed,
+                  const std::function<bool(const Eigen::Vector2d&)>& standable, Eigen::Vector2d* out);
 
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);

@@ -142,8 +142,10 @@ private:
   void alignPush(const Eigen::Vector2d& robot);
   /** The push drives the object ahead of the robot along ahead instead of out of the way (why: it moved
    *  push_redirect_distance with the plan still through it, or it is being pushed onto the goal): push it another
-   *  way when another face pushes clear and has room (ahead avoided from now on) and return true, else carry on. */
-  bool redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead, const char* why);
+   *  way when another face pushes clear, has room and a place behind it the robot (at robot) can get to (redirectSide;
+   *  ahead avoided from now on) and return true, else carry on. */
+  bool redirectPush(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& ahead,
+                    const Eigen::Vector2d& robot, const char* why);
   /** Pushing object with the robot facing heading (unit): its footprint swept push_sweep_distance on comes nearer
    *  than push_goal_clearance to the goal point, and nearer than it is now. */
   bool pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;

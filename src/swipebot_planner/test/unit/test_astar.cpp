@@ -591,6 +591,69 @@ TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
   EXPECT_NEAR(roomierSide(grid, b.footprint, d, 1.0, {}, { up }).y(), -1.0, 1e-9) << "up jammed";
 }
 
+TEST(PathTools, ARedirectTakesOnlyASideTheRobotCanStandBehind)
+{
+  // random:98 (session 19): pushed onto the goal along the corridor, a box near the bottom wall was redirected up,
+  // the side with room; the robot would have stood below it, beyond the wall (unknown there, so "free"), found no
+  // path to it four times and pushed the box on along the plan, onto the goal. A side is taken only where the robot
+  // can get to its pre-push pose, as the node checks it (prePushPose, then A* from the robot to the run-up).
+  CostGrid costs = corridor();
+  for (int y = 0; y < costs.height; ++y)
+  {
+    for (int x = 0; x < costs.width; ++x)
+    {
+      if (costs.cellCenter(Cell{ x, y }).y() < 0.2)
+      {
+        costs.cost[static_cast<size_t>(y) * costs.width + x] = kCostUnknown;  // beyond the one-row wall
+      }
+    }
+  }
+  SearchGridParams sp;
+  sp.allow_unknown = true;  // as the node plans
+  AStarPlanner planner;
+  const Eigen::Vector2d ahead(1.0, 0.0), up(0.0, 1.0), down(0.0, -1.0);
+  // The plan leans a little towards the wall beside the box (as in random:98), so that pushDirection offers a side.
+  const auto redirect =
+      [&](const MovableObject& b, const Eigen::Vector2d& robot, double lean, bool check_stand, Eigen::Vector2d* out)
+  {
+    CostGrid marked = costs;
+    markLethal(&marked, b, 0.0);
+    const SearchGrid grid = buildSearchGrid(marked, { b }, {}, sp);
+    const Path path = { { 1.0, robot.y() - lean }, { 5.5, robot.y() + lean } };
+    Eigen::Vector2d side;
+    EXPECT_TRUE(pushDirection(grid, path, b.id, b.footprint, 0.5, &side, 0.5, 0.1, { ahead }));
+    const auto standable = [&](const Eigen::Vector2d& d)
+    {
+      if (!check_stand)
+      {
+        return true;
+      }
+      const PrePush pre = prePushPose(grid, pushLine(b.footprint, d), 0.25, 0.5, 0.15);
+      planner.invalidate();
+      const PlanResult r = planner.plan(grid, robot, pre.run_up);
+      return pre.free && r.status == PlanStatus::kSuccess && !r.goal_escaped;
+    };
+    return redirectSide(grid, b.footprint, ahead, side, 0.5, 0.1, 1.0, 0.2, {}, { ahead }, standable, out);
+  };
+  // Near the bottom wall: up has the room, but its pre-push pose lies beyond the wall; down sweeps into the wall.
+  const MovableObject low = box(5, 2.8, 0.55, 3.3, 1.05, 2.0);
+  Eigen::Vector2d d;
+  ASSERT_TRUE(redirect(low, { 2.45, 0.8 }, -0.1, false, &d)) << "control: without the stand check, up";
+  EXPECT_NEAR(d.y(), 1.0, 1e-9);
+  EXPECT_FALSE(redirect(low, { 2.45, 0.8 }, -0.1, true, &d)) << "nowhere the robot gets to: the push carries on";
+  // Near the top wall: down has the room but its pre-push pose (above the box) is in the wall's band; up has 0.5 m of
+  // room and a place below the box the robot gets to: the other side is taken.
+  const MovableObject high = box(6, 2.8, 1.2, 3.3, 1.7, 2.0);
+  ASSERT_TRUE(redirect(high, { 2.45, 1.45 }, 0.1, false, &d));
+  EXPECT_NEAR(d.y(), -1.0, 1e-9) << "control: the roomier side";
+  ASSERT_TRUE(redirect(high, { 2.45, 1.45 }, 0.1, true, &d));
+  EXPECT_NEAR(d.y(), 1.0, 1e-9);
+  EXPECT_FALSE(redirectSide(
+      buildSearchGrid(costs, { high }, {}, sp), high.footprint, ahead, ahead, 0.5, 0.1, 1.0, 0.2, {}, {},
+      [](const Eigen::Vector2d&) { return true; }, &d))
+      << "the way it is pushed already is no redirect";
+}
+
 TEST(PathTools, APrePushPoseBesideAWallKeepsTheRobotOffIt)
 {
   // paper_2: a light box 0.5 x 0.6 m stands 0.02 m above the wall's lethal row. Pushed +x, the pre-push pose on its
