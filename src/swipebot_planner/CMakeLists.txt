@@ -31,14 +31,15 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-# ROS-free core: search grid, A*, path tools, pure pursuit, push supervisor (Eigen only; it includes no ROS
-# header even though the directory list above is shared with the ROS ring).
+# ROS-free core: search grid, A*, path tools, pure pursuit, push supervisor, rotate recovery (Eigen only; it includes
+# no ROS header even though the directory list above is shared with the ROS ring).
 add_library(${PROJECT_NAME}_core
   src/astar_planner.cpp
   src/path_tools.cpp
   src/pure_pursuit.cpp
   src/push_outcome.cpp
   src/push_supervisor.cpp
+  src/rotate_recovery.cpp
   src/search_grid.cpp
 )
 target_compile_options(${PROJECT_NAME}_core PRIVATE -O3)
@@ -73,6 +74,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_controller ${PROJECT_NAME}_core)
   catkin_add_gtest(${PROJECT_NAME}_test_push_outcome test/unit/test_push_outcome.cpp)
   target_link_libraries(${PROJECT_NAME}_test_push_outcome ${PROJECT_NAME}_core)
+  catkin_add_gtest(${PROJECT_NAME}_test_rotate_recovery test/unit/test_rotate_recovery.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_rotate_recovery ${PROJECT_NAME}_core)
 
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/planner_node.test)

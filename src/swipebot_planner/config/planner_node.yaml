@@ -152,3 +152,11 @@ back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached
 back_off_fragile_clearance: 0.1 # m: reversing stops before the robot's disc comes nearer than this to a fragile object
                                 #   (and nearer than it is): the back-off is unplanned motion (0 = off)
+# Rotate recovery (move_base's rotate_recovery): before a goal aborts "no path", the robot turns once in place, so
+# that the camera sees and classifies what only the LIDAR has marked round it (lethal to the planner until then; a
+# box there is an object the plan may push). Replanning goes on while it turns; a plan found ends the turn. Once per
+# place: again only rotate_recovery_distance from where the last one began.
+rotate_recovery: true
+rotate_recovery_speed: 0.5      # rad/s
+rotate_recovery_angle: 6.2832   # rad (one turn); a robot held from turning stops after twice the time it takes
+rotate_recovery_distance: 0.5   # m

@@ -74,8 +74,8 @@ std::string NodeParams::validate() const
 
 std::string PlannerConfig::validate() const
 {
-  for (const std::string& reason :
-       { node.validate(), grid.validate(), astar.validate(), pursuit.validate(), supervisor.validate() })
+  for (const std::string& reason : { node.validate(), grid.validate(), astar.validate(), pursuit.validate(),
+                                     supervisor.validate(), rotate_recovery.validate() })
   {
     if (!reason.empty())
     {
@@ -174,6 +174,11 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("back_off_distance", s.back_off_distance);
   get("back_off_speed", s.back_off_speed);
   get("back_off_timeout", s.back_off_timeout);
+  RotateRecoveryParams& r = c.rotate_recovery;
+  get("rotate_recovery", r.enabled);
+  get("rotate_recovery_speed", r.speed);
+  get("rotate_recovery_angle", r.angle);
+  get("rotate_recovery_distance", r.distance);
   return c;
 }
 
@@ -254,6 +259,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     outcome_planner_(config.astar),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
+    rotate_recovery_(config.rotate_recovery),
     jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
     heavy_verdicts_(config.node.push_heavy_retries)
 {
@@ -361,6 +367,7 @@ void PlannerRos::goalCallback()
   path_.clear();
   pursuit_.reset();
   supervisor_.reset();
+  rotate_recovery_.reset();
   planner_.invalidate();
   push_dirs_.clear();
   onto_goal_.clear();
@@ -1002,6 +1009,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       rebuildGrid();
       replan(pose, now);
     }
+    if (last_status_ == PlanStatus::kSuccess && rotate_recovery_.active())
+    {
+      rotate_recovery_.stop();
+      ROS_INFO("planner: a path again after turning %.0f degrees in place", rotate_recovery_.turned() * 180.0 / M_PI);
+    }
     if (last_status_ != PlanStatus::kSuccess)
     {
       path_.clear();
@@ -1012,8 +1024,23 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       }
       const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
       plan_failed = immediate || (now - failing_since_).toSec() >= config_.node.failure_patience;
-      if (plan_failed && (last_status_ == PlanStatus::kNoPath || last_status_ == PlanStatus::kGoalOccupied) &&
-          retryHeavy(now, last_status_))
+      const bool blocked = last_status_ == PlanStatus::kNoPath || last_status_ == PlanStatus::kGoalOccupied;
+      if (rotate_recovery_.active())
+      {
+        plan_failed = false;  // still looking round
+      }
+      else if (plan_failed && last_status_ == PlanStatus::kNoPath && rotate_recovery_.available(robot))
+      {
+        // Before giving up: turn once in place, so that the camera sees what only the LIDAR has marked round the
+        // robot (lethal to the planner until it is classified: a box there is an object the plan may push). Not for
+        // a goal in an obstacle: what stands on the goal is mostly an object pushed there, tracked already.
+        rotate_recovery_.start(robot, pose.yaw, now.toSec());
+        last_failure_ = std::string(toString(last_status_)) + ": turning in place to look round";
+        ROS_WARN("planner: %s", last_failure_.c_str());
+        plan_failed = false;
+        failing_since_ = ros::Time();
+      }
+      else if (plan_failed && blocked && retryHeavy(now, last_status_))
       {
         plan_failed = false;
         failing_since_ = ros::Time();
@@ -1245,7 +1272,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   Velocity2D cmd;
   bool has_lookahead = false;
   Eigen::Vector2d lookahead = robot;
-  if (decision_.reverse)
+  if (rotate_recovery_.active())
+  {
+    cmd.angular = rotate_recovery_.update(pose.yaw, now.toSec());  // in place: the disc sweeps nothing new
+  }
+  else if (decision_.reverse)
   {
     // Reverse only while the robot's rim behind it stays off lethal/unknown cells (the supervisor's
     // back_off_timeout ends a blocked back-off and the replan takes over).

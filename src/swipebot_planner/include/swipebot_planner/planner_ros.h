@@ -27,6 +27,7 @@
 #include "swipebot_planner/pure_pursuit.h"
 #include "swipebot_planner/push_outcome.h"
 #include "swipebot_planner/push_supervisor.h"
+#include "swipebot_planner/rotate_recovery.h"
 #include "swipebot_planner/search_grid.h"
 
 namespace swipebot_planner
@@ -85,6 +86,7 @@ struct PlannerConfig
   AStarParams astar;
   PurePursuitParams pursuit;
   SupervisorParams supervisor;
+  RotateRecoveryParams rotate_recovery;
   std::string validate() const;
 };
 
@@ -210,6 +212,7 @@ private:
   std::set<uint32_t> lined_up_;                     // objects the robot is lined up behind (hysteresis)
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
+  RotateRecovery rotate_recovery_;  // a turn in place to look round before a goal aborts for want of a path
 
   std::optional<CostGrid> costs_;
   std::vector<swipebot_msgs::SemanticObject> objects_;

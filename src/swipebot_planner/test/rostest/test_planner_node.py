@@ -17,6 +17,7 @@ from swipebot_msgs.msg import NavigationState, SemanticObjectArray, WheelCurrent
 
 RESOLUTION = 0.05
 SIZE = 100  # cells: 5 m x 5 m, origin (0, 0)
+ENCLOSED = (1.0, 4.0)  # a free spot walled in all round
 
 
 def make_grid():
@@ -30,8 +31,13 @@ def make_grid():
     for y in range(SIZE):
         for x in range(SIZE):
             wx, wy = (x + 0.5) * RESOLUTION, (y + 0.5) * RESOLUTION
+            ring = max(abs(wx - ENCLOSED[0]), abs(wy - ENCLOSED[1]))  # Chebyshev distance from the enclosure's centre
             if 3.5 <= wx <= 4.0 and 3.5 <= wy <= 4.0:
                 data[y * SIZE + x] = 100  # lethal block
+            elif 0.4 <= ring <= 0.5:
+                data[y * SIZE + x] = 100  # a closed wall round ENCLOSED: no path in
+            elif 0.15 <= ring <= 0.75:
+                data[y * SIZE + x] = 99  # its inscribed band
             elif 3.25 <= wx <= 4.25 and 3.25 <= wy <= 4.25:
                 data[y * SIZE + x] = 99  # inscribed ring
     grid.data = data
@@ -155,6 +161,30 @@ class TestPlannerNode(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
         self.assertIn("goal in an obstacle", self.client.get_goal_status_text())
         self.assertTrue(self.wait_for(lambda: self.states and self.states[-1].mode_name == "failed"))
+
+    def test_no_path_turns_in_place_once_then_aborts_with_the_robot_stopped(self):
+        # The rotate recovery: before "no path" aborts, the robot turns in place (angular only) to look round. The
+        # test's robot never turns (its tf is static), so the recovery ends on its timeout, twice the time of a turn
+        # at rotate_recovery_speed (3 rad/s in the launch file: about 4 s), and the goal aborts.
+        with self.lock:
+            del self.cmds[:]
+            del self.states[:]
+        self.client.send_goal(self.goal(*ENCLOSED))
+        self.assertTrue(
+            self.wait_for(lambda: any(c.angular.z > 1.0 and c.linear.x == 0.0 for c in self.cmds)),
+            "no turn in place",
+        )
+        self.assertTrue(self.wait_for(lambda: any("turning in place" in s.last_failure for s in self.states)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ACTIVE, "aborted while looking round")
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(20.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        self.assertIn("no path", self.client.get_goal_status_text())
+        with self.lock:
+            turns = [c for c in self.cmds if c.angular.z > 1.0]
+            self.assertTrue(all(c.linear.x == 0.0 for c in turns), "moved while turning")
+        self.assertTrue(
+            self.wait_for(lambda: self.cmds and self.cmds[-1].linear.x == 0.0 and self.cmds[-1].angular.z == 0.0)
+        )
 
     def test_goal_off_the_map_aborts_with_reason(self):
         self.client.send_goal(self.goal(12.0, 1.0))
