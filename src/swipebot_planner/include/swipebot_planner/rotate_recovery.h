@@ -7,8 +7,8 @@
 // ROS-free rotate recovery (move_base's rotate_recovery, as a look-around): before a goal aborts for want of a path
 // ("no path"), the robot turns once in place so that the camera sees what the LIDAR alone has marked round it. An
 // obstacle the costmap knows only from LIDAR returns is lethal to the planner; seen and classified, a box or trash can
-// there is a movable object the plan may push (random:51, session 20: the robot had turned towards the trolley below,
-// and the trash can and box of the way above, out of the camera's view since, stood in the costmap as lethal blobs).
+// there is a movable object the plan may push. The camera sees about 54 degrees of the LIDAR's 270, and a robot turned
+// towards one object has the rest of the clutter out of view.
 namespace swipebot_planner
 {
 struct RotateRecoveryParams
