@@ -5,7 +5,8 @@
 
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
 unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
-too-heavy verdicts, jams and their retries. The last line counts, per event, the runs with it and (in brackets) how
+too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
+line-ups with nowhere to go. The last line counts, per event, the runs with it and (in brackets) how
 many of those failed.
 """
 
@@ -26,6 +27,9 @@ EVENTS = {
     "retry": "pushing it again another way",
     "off_face": "off its faces instead",
     "ran_into": "ran into something",
+    "look_round": "turning in place to look round",
+    "path_after_turn": "a path again after turning",
+    "no_stand": "cannot line up behind",
 }
 
 
