@@ -152,6 +152,9 @@ back_off_speed: 0.15            # m/s while backing off
 back_off_timeout: 5.0           # s: stop backing off after this even if the distance is not reached
 back_off_fragile_clearance: 0.1 # m: reversing stops before the robot's disc comes nearer than this to a fragile object
                                 #   (and nearer than it is): the back-off is unplanned motion (0 = off)
+back_off_clearance: 0.05        # m: nor nearer than this to an obstacle cell (lethal, or unknown where blocked) behind
+                                #   the disc's centre that gets nearer: the ray behind the centre misses what stands
+                                #   beside the rear of the disc, an object the camera has not seen (0 = off)
 # Rotate recovery (move_base's rotate_recovery): before a goal aborts "no path", the robot turns once in place, so
 # that the camera sees and classifies what only the LIDAR has marked round it (lethal to the planner until then; a
 # box there is an object the plan may push). Replanning goes on while it turns; a plan found ends the turn. Once per

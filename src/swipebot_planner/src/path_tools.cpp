@@ -452,6 +452,33 @@ bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& h
   return sweepApproaches(disc, -heading, distance, fragile, clearance) >= 0;
 }
 
+bool reverseBlocked(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                    double radius, double step, double clearance)
+{
+  if (grid.raw_cost.empty() || !(step > 0.0))
+  {
+    return false;
+  }
+  // Only obstacles behind the robot's centre count (not the one it backs off from), and the nearest of them must get
+  // nearer: beside a wall it stays as near.
+  const double reach = radius + clearance + step;
+  const auto nearest_behind = [&](const Eigen::Vector2d& p)
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    forEachCellNear(grid, { p }, reach,
+                    [&](const Cell& c, double d)
+                    {
+                      if ((grid.cellCenter(c) - position).dot(heading) <= 0.0 && obstacleAt(grid, c))
+                      {
+                        nearest = std::min(nearest, d);
+                      }
+                    });
+    return nearest;
+  };
+  const double next = nearest_behind(position - step * heading);
+  return next < radius + clearance && next < nearest_behind(position) - 1e-6;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)

@@ -56,10 +56,10 @@ std::string NodeParams::validate() const
     return "push_heavy_retries must be >= 0";
   }
   if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0) || !(push_goal_clearance >= 0.0) ||
-      !(back_off_fragile_clearance >= 0.0))
+      !(back_off_fragile_clearance >= 0.0) || !(back_off_clearance >= 0.0))
   {
-    return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance and back_off_fragile_clearance must "
-           "be >= 0";
+    return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance, back_off_fragile_clearance and "
+           "back_off_clearance must be >= 0";
   }
   if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0))
   {
@@ -120,6 +120,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_fragile_lookahead", n.push_fragile_lookahead);
   get("push_goal_clearance", n.push_goal_clearance);
   get("back_off_fragile_clearance", n.back_off_fragile_clearance);
+  get("back_off_clearance", n.back_off_clearance);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
@@ -1299,6 +1300,13 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     else if (blockedAhead(grid_, behind, 0, reach, decision_.pushed_object))
     {
       ROS_WARN_THROTTLE(1.0, "planner: obstacle behind, not backing off further");
+    }
+    else if (config_.node.back_off_clearance > 0.0 &&
+             reverseBlocked(grid_, robot, heading, config_.grid.robot_radius, 0.1, config_.node.back_off_clearance))
+    {
+      // The ray behind the centre misses what stands beside the rear of the disc (random:66, session 20: a vase the
+      // camera had not seen, to the costmap only a LIDAR blob).
+      ROS_WARN_THROTTLE(1.0, "planner: obstacle beside the rear of the robot, not backing off further");
     }
     else
     {

@@ -142,6 +142,17 @@ bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& h
                        const std::vector<std::vector<Eigen::Vector2d>>& fragile, double clearance);
 
 /**
+ * True when the robot's disc (radius m, centred at position), reversed step (m) against heading (unit), would bring the
+ * nearest obstacle cell behind its centre (obstacleAt: lethal, or unknown where blocked) nearer than clearance (m) to
+ * its rim, and nearer than the nearest one behind it is now: the ray behind the robot's centre misses an obstacle
+ * beside the rear of the disc (random:66, session 20: backing off from a heavy box, the robot reversed into a vase the
+ * camera had never seen, a LIDAR blob 0.26 m to the side of that ray). A wall along the robot gets no nearer, the
+ * object it backs off from is in front: neither stops it. False without raw costs.
+ */
+bool reverseBlocked(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                    double radius, double step, double clearance);
+
+/**
  * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of
  * the raw costmap farther than margin from it (as sweepClear) or one of others (other objects' footprints, which
  * the raw costmap does not make lethal when they are movable). A push that stalls without moving such an object is

@@ -68,6 +68,8 @@ struct NodeParams
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
   double back_off_fragile_clearance = 0.1;  // m: a back-off stops before the robot's disc comes this near a fragile
                                             //   object (and nearer than it is); 0 = off
+  double back_off_clearance = 0.05;    // m: nor nearer than this to an obstacle cell behind the disc's centre that gets
+                                       //   nearer (reverseBlocked: what the ray behind the centre misses); 0 = off
   double push_outcome_distance = 3.0;  // m: a new push is looked ahead this far for a way past the object (0 = off)
   double push_outcome_step = 0.25;     // m between the pushed places looked at
   bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen

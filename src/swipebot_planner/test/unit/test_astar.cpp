@@ -591,6 +591,40 @@ TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
   EXPECT_NEAR(roomierSide(grid, b.footprint, d, 1.0, {}, { up }).y(), -1.0, 1e-9) << "up jammed";
 }
 
+TEST(PathTools, ABackOffStopsBeforeTheDiscReversesIntoAnObstacleBesideTheRayBehindIt)
+{
+  // random:66 (session 20): backing off from a heavy box, the robot (radius 0.25 m) at (2.03, 1.19) facing 53 degrees
+  // reversed towards a vase the camera had never seen -- to the costmap a LIDAR blob, lethal cells of 0.08 m radius
+  // round (1.88, 0.55), 0.26 m to the side of the ray behind the robot's centre -- and touched it after 0.45 m.
+  CostGrid costs = corridor();
+  const MovableObject vase = box(9, 1.83, 0.50, 1.93, 0.60, 0.0);
+  markLethal(&costs, vase, 0.0);
+  const MovableObject heavy = box(8, 2.15, 1.45, 2.65, 1.95, 0.0);  // the box it backs off from, touching the disc
+  markLethal(&costs, heavy, 0.0);
+  const SearchGrid grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  const Eigen::Vector2d heading(std::cos(53.0 * M_PI / 180.0), std::sin(53.0 * M_PI / 180.0));
+  Eigen::Vector2d p(2.03, 1.19);
+  EXPECT_FALSE(reverseBlocked(grid, p, heading, 0.25, 0.1, 0.05)) << "the box in front gets no nearer";
+  EXPECT_FALSE(blockedAhead(grid, { p, p - 0.35 * heading }, 0, 0.35, 0)) << "control: the ray behind misses it";
+  double reversed = 0.0;
+  while (!reverseBlocked(grid, p, heading, 0.25, 0.1, 0.05) && reversed < 1.0)
+  {
+    p -= 0.02 * heading;
+    reversed += 0.02;
+  }
+  const double gap = distanceToPolygon(p, vase.footprint) - 0.25;
+  EXPECT_LT(reversed, 0.45) << "stopped before the disc reaches the vase";
+  EXPECT_GT(gap, 0.0);
+  EXPECT_LT(gap, 0.25) << "but not far from it: only the last steps are refused";
+  // Along a wall (its lethal row 0.27 m below the centre) the disc reverses freely: the wall gets no nearer.
+  const Eigen::Vector2d along(1.0, 0.0);
+  EXPECT_FALSE(
+      reverseBlocked(buildSearchGrid(corridor(), {}, {}, SearchGridParams()), { 3.0, 0.52 }, along, 0.25, 0.1, 0.05));
+  SearchGrid no_costs = grid;
+  no_costs.raw_cost.clear();
+  EXPECT_FALSE(reverseBlocked(no_costs, p, heading, 0.25, 0.1, 0.05)) << "nothing known";
+}
+
 TEST(PathTools, ARedirectTakesOnlyASideTheRobotCanStandBehind)
 {
   // random:98 (session 19): pushed onto the goal along the corridor, a box near the bottom wall was redirected up,
