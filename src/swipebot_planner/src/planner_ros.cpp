@@ -1304,8 +1304,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     else if (config_.node.back_off_clearance > 0.0 &&
              reverseBlocked(grid_, robot, heading, config_.grid.robot_radius, 0.1, config_.node.back_off_clearance))
     {
-      // The ray behind the centre misses what stands beside the rear of the disc (random:66, session 20: a vase the
-      // camera had not seen, to the costmap only a LIDAR blob).
+      // The ray behind the centre misses what stands beside the rear of the disc (random:66, session 20: a vase not
+      // tracked as fragile then, to the costmap only a LIDAR blob).
       ROS_WARN_THROTTLE(1.0, "planner: obstacle beside the rear of the robot, not backing off further");
     }
     else

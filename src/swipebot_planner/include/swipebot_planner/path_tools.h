@@ -145,8 +145,8 @@ bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& h
  * True when the robot's disc (radius m, centred at position), reversed step (m) against heading (unit), would bring the
  * nearest obstacle cell behind its centre (obstacleAt: lethal, or unknown where blocked) nearer than clearance (m) to
  * its rim, and nearer than the nearest one behind it is now: the ray behind the robot's centre misses an obstacle
- * beside the rear of the disc (random:66, session 20: backing off from a heavy box, the robot reversed into a vase the
- * camera had never seen, a LIDAR blob 0.26 m to the side of that ray). A wall along the robot gets no nearer, the
+ * beside the rear of the disc (random:66, session 20: backing off from a heavy box, the robot reversed into a vase not
+ * tracked as fragile then, a LIDAR blob 0.26 m to the side of that ray). A wall along the robot gets no nearer, the
  * object it backs off from is in front: neither stops it. False without raw costs.
  */
 bool reverseBlocked(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,

@@ -594,7 +594,7 @@ TEST(PathTools, ASidewaysPushGoesToTheSideWithRoomNotIntoTheWallBesideTheBox)
 TEST(PathTools, ABackOffStopsBeforeTheDiscReversesIntoAnObstacleBesideTheRayBehindIt)
 {
   // random:66 (session 20): backing off from a heavy box, the robot (radius 0.25 m) at (2.03, 1.19) facing 53 degrees
-  // reversed towards a vase the camera had never seen -- to the costmap a LIDAR blob, lethal cells of 0.08 m radius
+  // reversed towards a vase not tracked as fragile then -- to the costmap a LIDAR blob, lethal cells of 0.08 m radius
   // round (1.88, 0.55), 0.26 m to the side of the ray behind the robot's centre -- and touched it after 0.45 m.
   CostGrid costs = corridor();
   const MovableObject vase = box(9, 1.83, 0.50, 1.93, 0.60, 0.0);
