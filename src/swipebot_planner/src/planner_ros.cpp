@@ -671,6 +671,19 @@ const swipebot_msgs::SemanticObject* PlannerRos::findObject(uint32_t id) const
   return it == objects_.end() ? nullptr : &*it;
 }
 
+PrePush PlannerRos::prePushFor(const MovableObject& movable, const Eigen::Vector2d& direction) const
+{
+  const NodeParams& n = config_.node;
+  return prePushPose(grid_, pushLine(movable.footprint, direction), config_.grid.robot_radius, n.push_run_up,
+                     n.push_wall_clearance);
+}
+
+bool PlannerRos::approachPrePush(const Eigen::Vector2d& robot, const PrePush& pre, Path* path, PlanStatus* status)
+{
+  *status = pre.free ? planPath(&approach_planner_, robot, pre.run_up, path) : PlanStatus::kGoalOccupied;
+  return *status == PlanStatus::kSuccess && (path->back() - pre.run_up).norm() <= 1e-6;
+}
+
 void PlannerRos::alignPush(const Eigen::Vector2d& robot)
 {
   const double radius = config_.grid.robot_radius;
@@ -699,9 +712,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     }
     ROS_INFO("planner: lining up behind object %u, push direction (%.2f, %.2f)", id, direction.x(), direction.y());
   }
-  const auto prePush = [&](const Eigen::Vector2d& direction)
-  { return prePushPose(grid_, pushLine(movable.footprint, direction), radius, n.push_run_up, n.push_wall_clearance); };
-  PrePush pre = prePush(push_dirs_[id]);
+  PrePush pre = prePushFor(movable, push_dirs_[id]);
   if (!pre.free && lined_up_.count(id) == 0 && decision_.mode != Mode::kPushing)
   {
     // Nowhere to stand behind that face (a wall or another object right behind it): push onto another face whose
@@ -713,7 +724,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
                       config_.grid.footprint_margin, excluded) &&
         other.dot(push_dirs_[id]) <= kCos45)
     {
-      const PrePush alternative = prePush(other);
+      const PrePush alternative = prePushFor(movable, other);
       if (alternative.free)
       {
         ROS_INFO("planner: nowhere to stand behind object %u at (%.2f, %.2f), push direction (%.2f, %.2f) instead", id,
@@ -746,9 +757,8 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   else
   {
     lined_up_.erase(id);
-    const PlanStatus status =
-        pre.free ? planPath(&approach_planner_, robot, run_up, &aligned) : PlanStatus::kGoalOccupied;
-    if (status != PlanStatus::kSuccess || (aligned.back() - run_up).norm() > 1e-6)
+    PlanStatus status;
+    if (!approachPrePush(robot, pre, &aligned, &status))
     {
       ROS_WARN_THROTTLE(2.0, "planner: cannot line up behind object %u at (%.2f, %.2f) (%s), pushing along the plan",
                         id, run_up.x(), run_up.y(), toString(status));
@@ -897,11 +907,9 @@ bool PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   }
   const auto standable = [&](const Eigen::Vector2d& direction)
   {
-    const PrePush pre = prePushPose(grid_, pushLine(movable.footprint, direction), config_.grid.robot_radius,
-                                    n.push_run_up, n.push_wall_clearance);
     Path approach;
-    return pre.free && planPath(&approach_planner_, robot, pre.run_up, &approach) == PlanStatus::kSuccess &&
-           (approach.back() - pre.run_up).norm() <= 1e-6;
+    PlanStatus status;
+    return approachPrePush(robot, prePushFor(movable, direction), &approach, &status);
   };
   Eigen::Vector2d other;
   if (!redirectSide(grid_, movable.footprint, ahead, side, n.push_sweep_distance, config_.grid.footprint_margin,

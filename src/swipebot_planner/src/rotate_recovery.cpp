@@ -25,12 +25,6 @@ RotateRecovery::RotateRecovery(const RotateRecoveryParams& params) : params_(par
 {
 }
 
-void RotateRecovery::configure(const RotateRecoveryParams& params)
-{
-  params_ = params;
-  reset();
-}
-
 bool RotateRecovery::available(const Eigen::Vector2d& position) const
 {
   return params_.enabled && !active_ && (!started_once_ || (position - origin_).norm() >= params_.distance);

@@ -138,6 +138,12 @@ private:
   /** Pushing object with the robot facing heading (unit): why the next push_fragile_lookahead would bring it nearer
    *  than push_fragile_clearance to a fragile tracked object (sweepApproaches), empty when it would not. */
   std::string fragileAhead(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const;
+  /** The pre-push pose behind movable for a push along direction (prePushPose with the node's run-up, wall
+   *  clearance and the robot's radius). */
+  PrePush prePushFor(const MovableObject& movable, const Eigen::Vector2d& direction) const;
+  /** A* from robot to pre's run-up into *path (status in *status): true when pre is free and the path ends on the
+   *  run-up itself (not on a free cell the goal escaped to). */
+  bool approachPrePush(const Eigen::Vector2d& robot, const PrePush& pre, Path* path, PlanStatus* status);
   /**
    * Replace the crossing of the next pushed object's zone in path_ by a straight push through its centroid,
    * reached via a pre-push pose behind it (A* to the start of the run-up) unless the robot is on the line

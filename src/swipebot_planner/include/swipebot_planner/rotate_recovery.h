@@ -24,7 +24,6 @@ class RotateRecovery
 {
 public:
   explicit RotateRecovery(const RotateRecoveryParams& params = {});
-  void configure(const RotateRecoveryParams& params);
   /** Whether a recovery may begin at position: enabled, none running, none begun within distance of it. */
   bool available(const Eigen::Vector2d& position) const;
   /** Begins turning at position with heading yaw (rad) at time now (s). */

@@ -57,8 +57,7 @@ TEST(RotateRecovery, OncePerPlaceUntilTheRobotHasMovedOrANewGoal)
   r.reset();
   EXPECT_TRUE(r.available(Eigen::Vector2d(1.0, 2.7))) << "a new goal forgets them";
   p.enabled = false;
-  r.configure(p);
-  EXPECT_FALSE(r.available(Eigen::Vector2d(9.0, 9.0))) << "disabled";
+  EXPECT_FALSE(RotateRecovery(p).available(Eigen::Vector2d(9.0, 9.0))) << "disabled";
 }
 
 TEST(RotateRecovery, AHeldRobotStopsTurningAfterTwiceTheTimeOfATurn)
