@@ -73,6 +73,11 @@ push_outcome_seen_only: true    # the look-ahead counts only ways through space 
 push_outcome_unveil: false      # true: the look-ahead also takes what tracked objects hide from the robot and the
                                 #   goal's neighbourhood (goal_escape_radius) as free; measured on corridors 50-99:
                                 #   36 of 50 against 38 of 50 without (session 16), so off
+push_outcome_frontier: false    # while the goal is unseen, look ahead (what tracked objects hide counted as seen) to
+                                #   where the plan leaves the seen space, past the object's zone, instead of pushing as
+                                #   planned: a push that runs the object into the narrowing the plan takes opens no way
+                                #   there, and another face's push that does is taken (neither sets it aside nor releases it)
+push_outcome_frontier_min: 0.5  # m of plan past the object's zone that must be seen for that look-ahead
 push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, pushes off the faces are looked at too:
                                 #   along the plan's crossing of the object, then from its centroid towards the goal,
                                 #   each if more than this from every face tried (random:54: a box 32 degrees askew in

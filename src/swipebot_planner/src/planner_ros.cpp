@@ -61,9 +61,9 @@ std::string NodeParams::validate() const
     return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance, back_off_fragile_clearance and "
            "back_off_clearance must be >= 0";
   }
-  if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0))
+  if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0) || !(push_outcome_frontier_min >= 0.0))
   {
-    return "push_outcome_distance must be >= 0, push_outcome_step > 0";
+    return "push_outcome_distance and push_outcome_frontier_min must be >= 0, push_outcome_step > 0";
   }
   if (!(push_outcome_off_face_angle >= 0.0) || !(push_outcome_off_face_angle < M_PI_2))
   {
@@ -125,6 +125,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
   get("push_outcome_unveil", n.push_outcome_unveil);
+  get("push_outcome_frontier", n.push_outcome_frontier);
+  get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
@@ -785,18 +787,39 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
   // What the objects hide is not known to be blocked (the goal is often behind the one to be pushed): the look-ahead
   // sees their shadows free, the rest of the unseen space blocked (push_outcome_seen_only).
-  const PlanningWorld view = lookAheadWorld(robot, goal);
-  if (n.push_outcome_seen_only && view.unseen(goal))
+  PlanningWorld view = lookAheadWorld(robot, goal);
+  Eigen::Vector2d target = goal;  // what the look-ahead asks a way to
+  const bool unseen_goal = n.push_outcome_seen_only && view.unseen(goal);
+  if (unseen_goal)
   {
-    ROS_INFO("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
-             id);
-    return true;  // no way through seen space can reach it yet: push as planned, not released
+    // No way through seen space reaches the goal yet. With push_outcome_frontier the look-ahead asks instead for a way
+    // to where the plan leaves the seen space (what tracked objects hide counted as seen): a push that drives the
+    // object into the narrowing the plan runs through leaves none (random:62 and 100: a light box pushed along the
+    // plan, the goal hidden, into the only gap, where it jammed). Else the object is pushed as planned.
+    if (n.push_outcome_frontier)
+    {
+      view = world_.unveiled(robot);
+    }
+    if (!n.push_outcome_frontier || !lastSeenOnPath(view, path_, zoneExitIndex(grid_, path_, id), grid_.resolution,
+                                                    n.push_outcome_frontier_min, &target))
+    {
+      ROS_INFO("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
+               id);
+      return true;  // not released
+    }
+    ROS_INFO(
+        "planner: the goal is in unseen space: looking ahead past object %u to (%.2f, %.2f), where the plan "
+        "leaves the seen space",
+        id, target.x(), target.y());
   }
   const ros::WallTime started = ros::WallTime::now();
   PushOutcomeParams params;
   params.step = n.push_outcome_step;
   params.max_distance = n.push_outcome_distance;
   params.margin = config_.grid.footprint_margin;
+  // A way to where the plan leaves the seen space counts only if it pushes nothing else: through another object
+  // almost every push would open one (random:62: a trash can beside a vase, which is never pushed there).
+  params.alone = unseen_goal;
   const std::vector<Eigen::Vector2d>& footprint = world_.find(id)->footprint;
   const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
   std::vector<Eigen::Vector2d> excluded = jammed, faces;
@@ -804,12 +827,13 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   // Whether a push along candidate opens a way; if so it is the push (the first way looked at is avoided).
   const auto opens = [&](const Eigen::Vector2d& candidate, const char* how)
   {
-    const PushOutcome outcome = pushOutcome(view, id, candidate, robot, goal, &outcome_planner_, params);
+    const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, params);
     if (outcome.clears())
     {
       if (const swipebot_msgs::SemanticObject* o = findObject(id))
       {
-        way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, outcome.clears_at };
+        way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, outcome.clears_at, target,
+                           unseen_goal };
       }
       if (!tried.empty())
       {
@@ -864,6 +888,14 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
+  if (unseen_goal)
+  {
+    ROS_INFO(
+        "planner: no push of object %u opens a way to (%.2f, %.2f) (%s): pushing it as planned (looked at again "
+        "at its next push; %.0f ms)",
+        id, target.x(), target.y(), tried.c_str(), ms);
+    return true;  // a verdict on the way to where the plan leaves the seen space neither sets it aside nor releases it
+  }
   if (wayAround(view, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
@@ -1122,9 +1154,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         // (into the next gap) -- if the costmap as it is now agrees (what the robot sees on the way changes it, and
         // the pushed object's old cells clear late) and the plan round it pushes nothing else (random:57 went on to
         // push another object into a jam); else look again one step on.
-        const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-        if (wayAround(lookAheadWorld(robot, goal), o->id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance,
-                      true))
+        const Eigen::Vector2d& target = opens->second.target;
+        if (wayAround(opens->second.unveiled ? world_.unveiled(robot) : lookAheadWorld(robot, target), o->id, robot,
+                      target, &outcome_planner_, PushOutcomeParams().clearance, true))
         {
           ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
                    (centroid - opens->second.from).dot(opens->second.direction));
@@ -1135,6 +1167,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         }
         else
         {
+          ROS_INFO("planner: object %u pushed %.2f m: no way round it to (%.2f, %.2f) yet, pushing on", o->id,
+                   (centroid - opens->second.from).dot(opens->second.direction), target.x(), target.y());
           opens->second.distance += config_.node.push_outcome_step;
         }
       }

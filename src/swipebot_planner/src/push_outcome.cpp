@@ -132,6 +132,44 @@ bool PlanningWorld::unseen(const Eigen::Vector2d& p) const
   return costs.worldToCell(p, &c) && costs.at(c) == kCostUnknown;
 }
 
+bool lastSeenOnPath(const PlanningWorld& world, const Path& path, size_t from, double step, double min_distance,
+                    Eigen::Vector2d* point)
+{
+  if (from >= path.size() || !(step > 0.0))
+  {
+    return false;
+  }
+  Eigen::Vector2d last = path[from];
+  double along = 0.0;  // m along the path from path[from] to last
+  if (world.unseen(last))
+  {
+    return false;
+  }
+  bool entered = false;  // the plan has entered unseen space: last is the point
+  for (size_t i = from + 1; i < path.size() && !entered; ++i)
+  {
+    const Eigen::Vector2d segment = path[i] - path[i - 1];
+    const double length = segment.norm();
+    const int samples = std::max(1, static_cast<int>(std::ceil(length / step)));
+    for (int k = 1; k <= samples && !entered; ++k)
+    {
+      const Eigen::Vector2d p = path[i - 1] + segment * (static_cast<double>(k) / samples);
+      entered = world.unseen(p);
+      if (!entered)
+      {
+        along += length / samples;
+        last = p;
+      }
+    }
+  }
+  if (along < min_distance)
+  {
+    return false;
+  }
+  *point = last;
+  return true;
+}
+
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance)
 {
   const size_t n = footprint.size();
@@ -261,9 +299,12 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
   {
     const double distance = params.step * k;
     ++outcome.plans;
-    if (freshPlan(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start,
-                  goal, planner)
-            .status == PlanStatus::kSuccess)
+    const PlanResult result =
+        freshPlan(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start,
+                  goal, planner);
+    if (result.status == PlanStatus::kSuccess &&
+        (!params.alone ||
+         std::all_of(result.objects.begin(), result.objects.end(), [id](uint32_t o) { return o == id; })))
     {
       outcome.clears_at = distance;
       break;

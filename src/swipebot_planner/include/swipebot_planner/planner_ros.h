@@ -75,6 +75,9 @@ struct NodeParams
   bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen
                                        //   (unknown cells blocked; none looked for while the goal is unseen)
   bool push_outcome_unveil = false;    // ... except what tracked objects hide and the goal's neighbourhood
+  bool push_outcome_frontier = false;  // while the goal is unseen: look ahead (what tracked objects hide free) to
+                                       //   where the plan leaves the seen space instead of pushing as planned
+  double push_outcome_frontier_min = 0.5;     // m of plan past the object's zone that must be seen to look ahead so
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)
   std::string validate() const;
@@ -169,7 +172,9 @@ private:
    * (way_opens_: pushed that far, the object is set aside and the robot goes round it). When none does and the
    * planner's cheapest way round the object pushes nothing else, it is set aside (set_aside_: blocked for the planner,
    * so that the replan goes round it) and the result is false; otherwise it is pushed as planned and not looked at
-   * again for this goal.
+   * again for this goal. While the goal is unseen it is pushed as planned, or with push_outcome_frontier the way looked
+   * for leads to where the plan leaves the seen space (lastSeenOnPath; what tracked objects hide counted as seen) and
+   * pushes nothing else, and a verdict neither sets the object aside nor releases it.
    */
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
@@ -205,6 +210,8 @@ private:
     Eigen::Vector2d from;       // centroid when the push was looked at
     Eigen::Vector2d direction;  // unit
     double distance = 0.0;      // m along direction after which the way past it is open
+    Eigen::Vector2d target;     // to the goal, or (push_outcome_frontier) to where the plan left the seen space ...
+    bool unveiled = false;      // ... looked at with what tracked objects hide counted as seen
   };
   std::map<uint32_t, WayOpens> way_opens_;         // the current push of each object, as looked ahead
   std::set<uint32_t> outcome_released_;            // pushed as planned (no way round): not looked at again

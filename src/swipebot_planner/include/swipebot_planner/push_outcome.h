@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/path_tools.h"
 #include "swipebot_planner/search_grid.h"
 
 // ROS-free look-ahead of where a push leaves the way: the object is swept along the push direction and, at each
@@ -22,6 +23,7 @@ struct PushOutcomeParams
   double margin = 0.1;           // m: lethal cells this near the footprint are the object's own (footprint_margin)
   double clearance = 0.1;        // m: the object is blocked grown by this, so that a way past it has room to spare (a
                                  //   one-cell gap closes at the next costmap update)
+  bool alone = false;            // a way counts only if it pushes no other object (enters no other object's zone)
   std::string validate() const;  // empty when valid, else the reason
 };
 
@@ -96,6 +98,16 @@ bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& s
 std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, const Eigen::Vector2d& centroid,
                                                const Eigen::Vector2d& goal, const std::vector<Eigen::Vector2d>& tried,
                                                double min_angle);
+
+/**
+ * Where path leaves the space world has seen, from index from on (the pushed object's zone exit): sampled every step
+ * m, the last point before the first unknown cell (PlanningWorld::unseen), or the path's end when it has none. False
+ * when that point lies less than min_distance m along the path after path[from] (nothing ahead to look to), or from is
+ * past the end (*point then left as it is). The push look-ahead's target while the goal itself is unseen
+ * (push_outcome_frontier).
+ */
+bool lastSeenOnPath(const PlanningWorld& world, const Path& path, size_t from, double step, double min_distance,
+                    Eigen::Vector2d* point);
 
 /** A convex footprint grown by distance (m): every face moved out by distance (a polygon offset with mitred corners);
  *  fewer than three points stay as they are. */

@@ -33,6 +33,23 @@ PlanningWorld lane(bool pillar, const MovableObject& object)
   return world;
 }
 
+/** Every cell of world whose centre p and cost c satisfy unknown(p, c) made unknown (no sensor has looked there). */
+template <typename Predicate>
+void markUnknown(PlanningWorld* world, Predicate unknown)
+{
+  for (int y = 0; y < world->costs.height; ++y)
+  {
+    for (int x = 0; x < world->costs.width; ++x)
+    {
+      uint8_t& c = world->costs.cost[static_cast<size_t>(y) * world->costs.width + x];
+      if (unknown(world->costs.cellCenter(Cell{ x, y }), c))
+      {
+        c = kCostUnknown;
+      }
+    }
+  }
+}
+
 double msSince(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -111,6 +128,16 @@ TEST(PushOutcome, AWayRoundThroughAnotherObjectIsNoWayWithoutPushing)
   markLethal(&open.costs, low, 0.25);
   open.movable.push_back(low);
   EXPECT_TRUE(wayAround(open, 1, kRobot, kGoal, &planner, 0.1, true));
+  // A push of the first box opens a way at once -- through the second; alone, only once it is out from under it.
+  const PushOutcome through = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);
+  ASSERT_TRUE(through.clears());
+  EXPECT_NEAR(through.clears_at, 0.25, 1e-9);
+  PushOutcomeParams alone;
+  alone.alone = true;
+  const PushOutcome past = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner, alone);
+  ASSERT_TRUE(past.clears());
+  EXPECT_GE(past.clears_at, 0.6) << "the second box spans 0.6 m";
+  EXPECT_TRUE(pushOutcome(open, 1, kAlong, kRobot, kGoal, &planner, alone).clears()) << "the way over it is free";
   world.movable.pop_back();
   EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner)) << "the second box not movable: no way at all";
 }
@@ -121,17 +148,11 @@ TEST(PushOutcome, AWayThroughSpaceNeverSeenIsNoneWhenTheLookAheadBlocksUnknownCe
   // not seen. Here the inner wall above the lane is unknown from x = 0.8 on: the robot has never looked there.
   const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
   PlanningWorld world = lane(false, b);
-  for (int y = 0; y < world.costs.height; ++y)
-  {
-    for (int x = 0; x < world.costs.width; ++x)
-    {
-      const Eigen::Vector2d p = world.costs.cellCenter(Cell{ x, y });
-      if (p.x() > 0.8 && p.x() < 3.8 && p.y() > 0.95 && p.y() < 2.25 && distanceToPolygon(p, b.footprint) > 0.25)
-      {
-        world.costs.cost[static_cast<size_t>(y) * world.costs.width + x] = kCostUnknown;
-      }
-    }
-  }
+  markUnknown(&world,
+              [&b](const Eigen::Vector2d& p, uint8_t) {
+                return p.x() > 0.8 && p.x() < 3.8 && p.y() > 0.95 && p.y() < 2.25 &&
+                       distanceToPolygon(p, b.footprint) > 0.25;
+              });
   AStarPlanner planner{ AStarParams() };
   world.params.allow_unknown = true;  // as the plan sees it: unknown space may be explored ...
   world.params.unknown_cost = 0.0;
@@ -154,18 +175,8 @@ TEST(PushOutcome, WhatAnObjectHidesIsUnveiledForTheLookAheadAndNothingElse)
   // is the lane's end behind the robot (x < 0.3), which the LIDAR does not see.
   const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
   PlanningWorld world = lane(false, b);
-  for (int y = 0; y < world.costs.height; ++y)
-  {
-    for (int x = 0; x < world.costs.width; ++x)
-    {
-      uint8_t& c = world.costs.cost[static_cast<size_t>(y) * world.costs.width + x];
-      const double px = world.costs.cellCenter(Cell{ x, y }).x();
-      if ((px > 2.45 || px < 0.3) && c == kCostFree)
-      {
-        c = kCostUnknown;
-      }
-    }
-  }
+  markUnknown(&world,
+              [](const Eigen::Vector2d& p, uint8_t c) { return (p.x() > 2.45 || p.x() < 0.3) && c == kCostFree; });
   world.params.allow_unknown = false;  // the look-ahead's grids
   const PlanningWorld view = world.unveiled(kRobot);
   EXPECT_TRUE(world.unseen(Eigen::Vector2d(3.0, 0.75)));
@@ -194,6 +205,43 @@ TEST(PushOutcome, WhatAnObjectHidesIsUnveiledForTheLookAheadAndNothingElse)
   EXPECT_GE(out.clears_at, 2.0) << "once the box is out of the lane, as with everything seen";
   EXPECT_LE(out.clears_at, 3.0);
   EXPECT_FALSE(wayAround(view, 1, kRobot, kGoal, &planner, 0.1, true)) << "the box fills the lane";
+}
+
+TEST(PushOutcome, WhileTheGoalIsUnseenTheLookAheadAsksForAWayToWhereThePlanLeavesTheSeenSpace)
+{
+  // The pillar lane, everything beyond x = 4.9 unknown: the plan runs through the box (its zone left at path[1]),
+  // out of the lane above the pillar and on to the goal in unseen space.
+  const MovableObject b = box(1, 1.6, 0.35, 2.4, 1.15, 3.0);
+  PlanningWorld world = lane(true, b);
+  markUnknown(&world, [](const Eigen::Vector2d& p, uint8_t c) { return p.x() > 4.9 && c == kCostFree; });
+  world.params.allow_unknown = false;  // the look-ahead's grids
+  const Path path = { kRobot, Eigen::Vector2d(2.7, 0.75), Eigen::Vector2d(3.7, 0.75), Eigen::Vector2d(4.6, 1.3),
+                      kGoal };
+  Eigen::Vector2d target;
+  ASSERT_TRUE(lastSeenOnPath(world, path, 1, 0.05, 0.5, &target));
+  EXPECT_GT(target.x(), 4.8) << "the last sample before the plan enters the unknown";
+  EXPECT_LE(target.x(), 4.9 + 1e-9);
+  EXPECT_FALSE(world.unseen(target));
+  Eigen::Vector2d unchanged(-1.0, -1.0);
+  EXPECT_FALSE(lastSeenOnPath(world, path, 1, 0.05, 3.0, &unchanged)) << "2.5 m of seen plan: less than 3";
+  EXPECT_FALSE(lastSeenOnPath(world, path, 4, 0.05, 0.0, &unchanged)) << "starting in unseen space";
+  EXPECT_FALSE(lastSeenOnPath(world, path, 5, 0.05, 0.0, &unchanged)) << "past the end";
+  // The push along the lane runs the box into the pillar, where it closes the lane: no way to the target.
+  AStarPlanner planner{ AStarParams() };
+  const PushOutcome along = pushOutcome(world, 1, kAlong, kRobot, target, &planner);
+  EXPECT_GT(along.room, 1.0);
+  EXPECT_FALSE(along.clears()) << "the box stops in the lane";
+  // Nothing unseen on the plan: its end (the goal).
+  ASSERT_TRUE(lastSeenOnPath(lane(true, b), path, 1, 0.05, 0.5, &target));
+  EXPECT_NEAR((target - kGoal).norm(), 0.0, 1e-9);
+  // The goal in the box's shadow, as at a first push (unknown beyond x = 2.45): from the zone's exit the plan is in
+  // unseen space at once; with what the box hides unveiled, the way is seen to the goal.
+  PlanningWorld hidden = lane(false, b);
+  markUnknown(&hidden, [](const Eigen::Vector2d& p, uint8_t c) { return p.x() > 2.45 && c == kCostFree; });
+  EXPECT_FALSE(lastSeenOnPath(hidden, path, 1, 0.05, 0.5, &unchanged));
+  ASSERT_TRUE(lastSeenOnPath(hidden.unveiled(kRobot), path, 1, 0.05, 0.5, &target));
+  EXPECT_NEAR((target - kGoal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(unchanged.x(), -1.0, 1e-12) << "the point is left alone when there is none";
 }
 
 namespace
