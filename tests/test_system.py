@@ -48,7 +48,7 @@ class SystemTest(unittest.TestCase):
         port = os.environ["ROS_MASTER_URI"].rstrip("/").rsplit(":", 1)[1]
         cmd = [
             "rosrun", "swipebot_bringup", "bringup", "--scenario", ARGS.scenario, "--perception", ARGS.perception,
-            "--port", port, "--timeout", str(ARGS.timeout), "--out", cls.out,
+            "--port", port, "--timeout", str(ARGS.timeout), "--wall-timeout", str(ARGS.timeout), "--out", cls.out,
         ]  # fmt: skip
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=ARGS.timeout + 240)
         cls.returncode = proc.returncode

@@ -22,7 +22,7 @@ import sys
 from collections.abc import Sequence
 
 from swipebot_bringup import evaluation as ev
-from swipebot_bringup.options import add_param_argument, parse_param
+from swipebot_bringup.options import BringupOptions, add_param_argument, parse_param
 
 SUITES = {
     "paper": ["paper_1", "paper_2"],
@@ -89,7 +89,8 @@ def run_one(run: dict, out_dir: str, timeout: float, params: Sequence[str] = ())
     with open(os.path.join(run_dir, "bringup.log"), "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
         try:
-            rc = proc.wait(timeout=timeout + 300)
+            # bringup stops the goal after timeout s of simulated time, or its wall limit on a slow clock
+            rc = proc.wait(timeout=BringupOptions(timeout=timeout).goal_wall_limit() + 300)
         except subprocess.TimeoutExpired:
             rc = stop_run(proc)
         except BaseException:  # Ctrl-C / SIGTERM of evaluate: the run's nodes go down with it
@@ -121,7 +122,7 @@ def main(argv=None) -> int:
         help="lethal: also run the baseline (every obstacle lethal) on each scenario; lethal-only: the baseline alone "
         "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
     )
-    parser.add_argument("--timeout", type=float, default=300.0, help="wall seconds per run")
+    parser.add_argument("--timeout", type=float, default=300.0, help="seconds of simulated time per run (bringup --timeout)")
     add_param_argument(parser, "; passed to every run's bringup")
     args = parser.parse_args(argv)
     if args.seeds < 1:

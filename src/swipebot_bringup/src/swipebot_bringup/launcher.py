@@ -461,14 +461,16 @@ class Bringup:
                 continue
             raise RunFailed(EXIT_CHILD_DIED, str(ChildDied(child)))
 
-    def _wait(self, predicate, timeout: float, what: str) -> None:
+    def _wait(self, predicate, timeout: float, what) -> None:
+        """Polls predicate until it holds; RunFailed after timeout wall seconds with what (text, or a callable
+        that returns it then)."""
         deadline = time.monotonic() + timeout
         while not predicate():
             if self.interrupted:
                 raise RunFailed(EXIT_INTERRUPTED, "interrupted")
             self._check_children()
             if time.monotonic() > deadline:
-                raise RunFailed(EXIT_GOAL_FAILED, "%s within %.0f s" % (what, timeout))
+                raise RunFailed(EXIT_GOAL_FAILED, "%s within %.0f s" % (what() if callable(what) else what, timeout))
             time.sleep(0.2)
 
     # -- the run -----------------------------------------------------------------------------
@@ -542,12 +544,20 @@ class Bringup:
         print("bringup: %s: goal (%.2f, %.2f) sent" % (self.scenario.name, g.x, g.y), flush=True)
         client.send_goal(goal)
         self.partial_record = self._record(recorder, False, "interrupted", None, wall_start, classes)
+        # The goal's time is the clock's (at real-time factor 0 the simulator runs as fast as the CPU lets it: on a
+        # loaded machine a wall-clock limit cut runs short at 135 s of simulated time); the wall limit only stops a
+        # run whose clock has all but stopped.
+        sim_deadline = sim_start + self.opts.timeout
         try:
             self._wait(
-                lambda: client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
-                self.opts.timeout,
-                "the goal was not reached",
+                lambda: client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE)
+                or rospy.Time.now().to_sec() >= sim_deadline,
+                self.opts.goal_wall_limit(),
+                lambda: "the clock ran slow (%.0f of %.0f s simulated): the goal was not reached"
+                % (rospy.Time.now().to_sec() - sim_start, self.opts.timeout),
             )
+            if client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+                raise RunFailed(EXIT_GOAL_FAILED, "the goal was not reached within %.0f s" % self.opts.timeout)
         except RunFailed:
             client.cancel_goal()
             self.partial_record = self._record(recorder, False, "", None, wall_start, classes)

@@ -34,7 +34,9 @@ class BringupOptions:
     perception: str = "oracle"  # cnn: the shipped network; oracle: the simulator's label image
     rviz: bool = False
     gui: bool = False  # pybullet's own window (needs a display)
-    timeout: float = 300.0  # wall-clock seconds for the goal, after the stack is up
+    timeout: float = 300.0  # seconds of simulated time (the clock) for the goal, after the stack is up
+    # wall seconds for the goal before a run whose clock runs slow (a loaded machine) is stopped; 0 = 3 x timeout
+    wall_timeout: float = 0.0
     record: bool = False  # rosbag of the run into out_dir
     seed: int = 0
     out_dir: str | None = None  # run.json, trajectory.png, logs/ (default: runs/<scenario>-<seed>)
@@ -48,6 +50,10 @@ class BringupOptions:
     # NODE/KEY=VALUE: a node's parameter set on top of its YAML file and this run's own settings (--param)
     params: tuple[str, ...] = ()
 
+    def goal_wall_limit(self) -> float:
+        """Wall seconds the goal may take before the run is stopped whatever the clock says."""
+        return self.wall_timeout if self.wall_timeout > 0 else 3.0 * self.timeout
+
     def validate(self) -> None:
         if self.perception not in PERCEPTION:
             raise ValueError("perception must be one of %s, got %r" % ("|".join(PERCEPTION), self.perception))
@@ -55,6 +61,8 @@ class BringupOptions:
             raise ValueError("baseline must be one of %s, got %r" % ("|".join(BASELINES), self.baseline))
         if not self.timeout > 0:
             raise ValueError("timeout must be > 0 seconds, got %r" % self.timeout)
+        if not self.wall_timeout >= 0:
+            raise ValueError("wall_timeout must be >= 0 seconds (0 = 3 x timeout), got %r" % self.wall_timeout)
         if not 0 <= self.port < 65536:
             raise ValueError("port must be 0..65535, got %r" % self.port)
         if self.real_time_factor < 0:
@@ -84,7 +92,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--perception", default=d.perception, choices=PERCEPTION)
     parser.add_argument("--rviz", action="store_true", help="start rviz with the SwipeBot configuration")
     parser.add_argument("--gui", action="store_true", help="open pybullet's window")
-    parser.add_argument("--timeout", type=float, default=d.timeout, help="seconds allowed to reach the goal")
+    parser.add_argument(
+        "--timeout", type=float, default=d.timeout, help="seconds of simulated time allowed to reach the goal"
+    )
+    parser.add_argument(
+        "--wall-timeout",
+        type=float,
+        default=d.wall_timeout,
+        help="wall seconds before a run whose clock runs slow is stopped (0 = 3 x --timeout)",
+    )
     parser.add_argument("--record", action="store_true", help="record a rosbag of the run")
     parser.add_argument("--seed", type=int, default=d.seed)
     parser.add_argument("--out", dest="out_dir", default=None, help="folder for run.json, the picture, logs")
@@ -107,6 +123,7 @@ def from_args(args: argparse.Namespace) -> BringupOptions:
         rviz=args.rviz,
         gui=args.gui,
         timeout=args.timeout,
+        wall_timeout=args.wall_timeout,
         record=args.record,
         seed=args.seed,
         out_dir=args.out_dir,

@@ -32,6 +32,7 @@ def test_defaults_validate_and_parse():
     [
         ["--camera", "big"],
         ["--timeout", "0"],
+        ["--wall-timeout", "-1"],
         ["--perception", "magic"],
         ["--port", "70000"],
         ["--param", "costmap_node"],
@@ -45,6 +46,11 @@ def test_bad_options_are_refused(argv, capsys):
     with pytest.raises(SystemExit) as err:
         parse(argv)
     assert err.value.code == 2
+
+
+def test_the_goal_is_timed_on_the_clock_with_a_wall_limit_for_a_slow_one():
+    assert parse(["--timeout", "200"]).goal_wall_limit() == 600.0  # 0: three times the simulated limit
+    assert parse(["--timeout", "200", "--wall-timeout", "250"]).goal_wall_limit() == 250.0
 
 
 def test_malformed_scenario_exits_2_naming_the_key(tmp_path, capsys):
