@@ -122,7 +122,9 @@ def main(argv=None) -> int:
         help="lethal: also run the baseline (every obstacle lethal) on each scenario; lethal-only: the baseline alone "
         "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
     )
-    parser.add_argument("--timeout", type=float, default=300.0, help="seconds of simulated time per run (bringup --timeout)")
+    parser.add_argument(
+        "--timeout", type=float, default=300.0, help="seconds of simulated time per run (bringup --timeout)"
+    )
     add_param_argument(parser, "; passed to every run's bringup")
     args = parser.parse_args(argv)
     if args.seeds < 1:

@@ -550,11 +550,15 @@ class Bringup:
         sim_deadline = sim_start + self.opts.timeout
         try:
             self._wait(
-                lambda: client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE)
-                or rospy.Time.now().to_sec() >= sim_deadline,
+                lambda: (
+                    client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE)
+                    or rospy.Time.now().to_sec() >= sim_deadline
+                ),
                 self.opts.goal_wall_limit(),
-                lambda: "the clock ran slow (%.0f of %.0f s simulated): the goal was not reached"
-                % (rospy.Time.now().to_sec() - sim_start, self.opts.timeout),
+                lambda: (
+                    "the clock ran slow (%.0f of %.0f s simulated): the goal was not reached"
+                    % (rospy.Time.now().to_sec() - sim_start, self.opts.timeout)
+                ),
             )
             if client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
                 raise RunFailed(EXIT_GOAL_FAILED, "the goal was not reached within %.0f s" % self.opts.timeout)
