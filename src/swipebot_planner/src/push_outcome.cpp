@@ -248,6 +248,13 @@ std::vector<Eigen::Vector2d> shifted(const std::vector<Eigen::Vector2d>& footpri
   return out;
 }
 
+/** A successful plan that enters no object's zone but id's own (its old place, in a look-ahead's grid). */
+bool pushesNothingElse(const PlanResult& result, uint32_t id)
+{
+  return result.status == PlanStatus::kSuccess &&
+         std::all_of(result.objects.begin(), result.objects.end(), [id](uint32_t o) { return o == id; });
+}
+
 /** A search from scratch (the planner's cached one belongs to another grid). */
 PlanResult freshPlan(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                      AStarPlanner* planner)
@@ -302,9 +309,7 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
     const PlanResult result =
         freshPlan(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start,
                   goal, planner);
-    if (result.status == PlanStatus::kSuccess &&
-        (!params.alone ||
-         std::all_of(result.objects.begin(), result.objects.end(), [id](uint32_t o) { return o == id; })))
+    if (params.alone ? pushesNothingElse(result, id) : result.status == PlanStatus::kSuccess)
     {
       outcome.clears_at = distance;
       break;
@@ -355,7 +360,7 @@ bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& s
   // without_pushing: the way the planner would then take is its cheapest plan, which must enter no other object's
   // zone (a detour that exists but costs more than pushing another object is not the way it takes).
   const PlanResult result = freshPlan(world.withObjectBlocked(id, clearance), start, goal, planner);
-  return result.status == PlanStatus::kSuccess && (!without_pushing || result.objects.empty());
+  return without_pushing ? pushesNothingElse(result, id) : result.status == PlanStatus::kSuccess;
 }
 
 }  // namespace swipebot_planner
