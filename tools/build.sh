@@ -6,7 +6,8 @@
 # metapackage manifest (see package.xml).
 #
 # Environment knobs (for parallel work in one checkout):
-#   BUILD_DIR, DEVEL_DIR   where to build (default build/, devel/)
+#   BUILD_DIR, DEVEL_DIR   where to build (default build/, devel/; build-*/ and
+#                          devel-*/ beside them are ignored by git and lint)
 #   PACKAGES               ';'-separated whitelist (default: all packages)
 #   JOBS                   make -j (default: number of cores)
 # Extra arguments go to make (e.g. a target: tools/build.sh tests).

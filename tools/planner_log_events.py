@@ -30,6 +30,8 @@ EVENTS = {
     "look_round": "turning in place to look round",
     "path_after_turn": "a path again after turning",
     "no_stand": "cannot line up behind",
+    "back_off_refused": "not backing off further",
+    "back_off_turn": "in place to back off",
 }
 
 

@@ -160,6 +160,10 @@ back_off_fragile_clearance: 0.1 # m: reversing stops before the robot's disc com
 back_off_clearance: 0.05        # m: nor nearer than this to an obstacle cell (lethal, or unknown where blocked) behind
                                 #   the disc's centre that gets nearer: the ray behind the centre misses what stands
                                 #   beside the rear of the disc, an object the camera has not seen (0 = off)
+back_off_turn_max: 1.05         # rad: a back-off refused by one of those turns the robot in place (the disc sweeps
+                                #   nothing new) by the smallest multiple of 15 degrees up to this that frees it, then
+                                #   reverses (random:55, session 22: wedged with a wall beside the rear, every back-off
+                                #   refused until "stuck"); 0 = off
 # Rotate recovery (move_base's rotate_recovery): before a goal aborts "no path", the robot turns once in place, so
 # that the camera sees and classifies what only the LIDAR has marked round it (lethal to the planner until then; a
 # box there is an object the plan may push). Replanning goes on while it turns; a plan found ends the turn. Once per

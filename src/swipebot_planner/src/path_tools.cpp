@@ -479,6 +479,48 @@ bool reverseBlocked(const SearchGrid& grid, const Eigen::Vector2d& position, con
   return next < radius + clearance && next < nearest_behind(position) - 1e-6;
 }
 
+const char* backOffRefusal(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                           const std::vector<std::vector<Eigen::Vector2d>>& fragile, const BackOffCheck& check)
+{
+  if (reverseApproaches(position, heading, check.radius, check.reach, fragile, check.fragile_clearance))
+  {
+    return "fragile object behind";
+  }
+  if (blockedAhead(grid, { position, position - check.reach * heading }, 0, check.reach, check.pushed_object))
+  {
+    return "obstacle behind";
+  }
+  if (check.clearance > 0.0 && reverseBlocked(grid, position, heading, check.radius, 0.1, check.clearance))
+  {
+    return "obstacle beside the rear of the robot";
+  }
+  return nullptr;
+}
+
+bool backOffTurn(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                 const std::vector<std::vector<Eigen::Vector2d>>& fragile, const BackOffCheck& check, double max_turn,
+                 double step, double* turn)
+{
+  if (!(step > 0.0))
+  {
+    return false;
+  }
+  for (double a = step; a <= max_turn + 1e-9; a += step)
+  {
+    for (const double signed_turn : { a, -a })
+    {
+      const double c = std::cos(signed_turn), s = std::sin(signed_turn);
+      const Eigen::Vector2d turned(c * heading.x() - s * heading.y(), s * heading.x() + c * heading.y());
+      if (!backOffRefusal(grid, position, turned, fragile, check))
+      {
+        *turn = signed_turn;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)

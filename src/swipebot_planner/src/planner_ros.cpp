@@ -13,6 +13,11 @@
 
 namespace swipebot_planner
 {
+namespace
+{
+constexpr double kBackOffTurnStep = M_PI / 12.0;  // rad between the turns a refused back-off looks at (backOffTurn)
+}  // namespace
+
 std::string NodeParams::validate() const
 {
   if (global_frame.empty() || robot_frame.empty())
@@ -60,6 +65,10 @@ std::string NodeParams::validate() const
   {
     return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance, back_off_fragile_clearance and "
            "back_off_clearance must be >= 0";
+  }
+  if (!(back_off_turn_max >= 0.0) || !(back_off_turn_max <= M_PI_2))
+  {
+    return "back_off_turn_max must be in [0, pi/2]";
   }
   if (!(push_outcome_distance >= 0.0) || !(push_outcome_step > 0.0) || !(push_outcome_frontier_min >= 0.0))
   {
@@ -121,6 +130,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_goal_clearance", n.push_goal_clearance);
   get("back_off_fragile_clearance", n.back_off_fragile_clearance);
   get("back_off_clearance", n.back_off_clearance);
+  get("back_off_turn_max", n.back_off_turn_max);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
@@ -260,10 +270,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     planner_(config.astar),
     approach_planner_(config.astar),
     outcome_planner_(config.astar),
+    jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
     rotate_recovery_(config.rotate_recovery),
-    jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
     heavy_verdicts_(config.node.push_heavy_retries)
 {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
@@ -1321,11 +1331,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   }
   else if (decision_.reverse)
   {
-    // Reverse only while the robot's rim behind it stays off lethal/unknown cells (the supervisor's
-    // back_off_timeout ends a blocked back-off and the replan takes over).
-    // Nor while the disc reversing would come within back_off_fragile_clearance of a fragile object.
-    const double reach = config_.grid.robot_radius + 0.1;
-    const Path behind = { robot, robot - reach * heading };
+    // Reverse only while the disc stays off lethal/unknown cells behind it, off fragile objects and off an obstacle
+    // beside its rear (backOffRefusal; the supervisor's back_off_timeout ends a blocked back-off and the replan takes
+    // over). Refused, the robot turns in place (up to back_off_turn_max) until the reverse is free.
     std::vector<std::vector<Eigen::Vector2d>> fragile;
     for (const auto& o : objects_)
     {
@@ -1334,21 +1342,27 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         fragile.push_back(fromMsg(o).footprint);
       }
     }
-    if (reverseApproaches(robot, heading, config_.grid.robot_radius, reach, fragile,
-                          config_.node.back_off_fragile_clearance))
+    BackOffCheck check;
+    check.radius = config_.grid.robot_radius;
+    check.reach = config_.grid.robot_radius + 0.1;
+    check.fragile_clearance = config_.node.back_off_fragile_clearance;
+    check.clearance = config_.node.back_off_clearance;
+    check.pushed_object = decision_.pushed_object;
+    double turn = 0.0;
+    if (const char* refusal = backOffRefusal(grid_, robot, heading, fragile, check))
     {
-      ROS_WARN_THROTTLE(1.0, "planner: fragile object behind, not backing off further");
-    }
-    else if (blockedAhead(grid_, behind, 0, reach, decision_.pushed_object))
-    {
-      ROS_WARN_THROTTLE(1.0, "planner: obstacle behind, not backing off further");
-    }
-    else if (config_.node.back_off_clearance > 0.0 &&
-             reverseBlocked(grid_, robot, heading, config_.grid.robot_radius, 0.1, config_.node.back_off_clearance))
-    {
-      // The ray behind the centre misses what stands beside the rear of the disc (random:66, session 20: a vase not
-      // tracked as fragile then, to the costmap only a LIDAR blob).
-      ROS_WARN_THROTTLE(1.0, "planner: obstacle beside the rear of the robot, not backing off further");
+      if (config_.node.back_off_turn_max > 0.0 &&
+          backOffTurn(grid_, robot, heading, fragile, check, config_.node.back_off_turn_max, kBackOffTurnStep, &turn))
+      {
+        // The disc sweeps nothing new as it turns (random:55 and 117: wedged with a wall beside the rear).
+        const double speed = std::min(config_.pursuit.max_angular_speed, config_.pursuit.rotate_gain * std::abs(turn));
+        cmd.angular = std::copysign(speed, turn);
+        ROS_WARN_THROTTLE(1.0, "planner: %s: turning %.0f degrees in place to back off", refusal, turn * 180.0 / M_PI);
+      }
+      else
+      {
+        ROS_WARN_THROTTLE(1.0, "planner: %s, not backing off further", refusal);
+      }
     }
     else
     {

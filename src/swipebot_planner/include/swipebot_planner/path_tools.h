@@ -2,6 +2,7 @@
 // object zone along a path, and the look-ahead collision check.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -151,6 +152,35 @@ bool reverseApproaches(const Eigen::Vector2d& position, const Eigen::Vector2d& h
  */
 bool reverseBlocked(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
                     double radius, double step, double clearance);
+
+/** What a back-off (the robot reversing against its heading) is checked against: the node's back_off_* parameters. */
+struct BackOffCheck
+{
+  double radius = 0.25;            // m, the robot's disc
+  double reach = 0.35;             // m behind the centre kept off obstacles (blockedAhead) and fragile objects
+  double fragile_clearance = 0.1;  // m kept from fragile objects (reverseApproaches)
+  double clearance = 0.05;         // m kept from an obstacle beside the rear that gets nearer (reverseBlocked; 0 = off)
+  uint32_t pushed_object = 0;      // the object backed off from: its zone does not stop the ray behind
+};
+
+/**
+ * Why the robot at position, reversing against heading (unit), must stop: "fragile object behind"
+ * (reverseApproaches with fragile, the tracked fragile footprints), "obstacle behind" (a lethal or blocked unknown cell
+ * on the ray of check.reach behind its centre) or "obstacle beside the rear of the robot" (reverseBlocked over 0.1 m);
+ * nullptr when it may reverse.
+ */
+const char* backOffRefusal(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                           const std::vector<std::vector<Eigen::Vector2d>>& fragile, const BackOffCheck& check);
+
+/**
+ * The robot may not reverse against heading (backOffRefusal): the smallest turn in place (rad, counter-clockwise
+ * positive; multiples of step up to max_turn, left before right) after which it may, in *turn, and true; false when
+ * every one is refused too. The disc sweeps nothing new as it turns, and within 90 degrees the reverse still leads away
+ * from what is in front (random:55 and 117: wedged with a wall beside the rear, every back-off refused until "stuck").
+ */
+bool backOffTurn(const SearchGrid& grid, const Eigen::Vector2d& position, const Eigen::Vector2d& heading,
+                 const std::vector<std::vector<Eigen::Vector2d>>& fragile, const BackOffCheck& check, double max_turn,
+                 double step, double* turn);
 
 /**
  * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of

@@ -70,6 +70,8 @@ struct NodeParams
                                             //   object (and nearer than it is); 0 = off
   double back_off_clearance = 0.05;    // m: nor nearer than this to an obstacle cell behind the disc's centre that gets
                                        //   nearer (reverseBlocked: what the ray behind the centre misses); 0 = off
+  double back_off_turn_max = 1.05;     // rad: a refused back-off turns the robot in place up to this far, the smallest
+                                       //   turn that frees the reverse (backOffTurn); 0 = off (wait for the timeout)
   double push_outcome_distance = 3.0;  // m: a new push is looked ahead this far for a way past the object (0 = off)
   double push_outcome_step = 0.25;     // m between the pushed places looked at
   bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen

@@ -625,6 +625,43 @@ TEST(PathTools, ABackOffStopsBeforeTheDiscReversesIntoAnObstacleBesideTheRayBehi
   EXPECT_FALSE(reverseBlocked(no_costs, p, heading, 0.25, 0.1, 0.05)) << "nothing known";
 }
 
+TEST(PathTools, ABackOffRefusedBesideAWallTurnsInPlaceUntilTheReverseLeadsAlongIt)
+{
+  // random:55 (session 22): wedged between the top wall and a heavy barrel it had pushed at, the robot faced down and
+  // to the right, so that reversing took its rear into the wall; every back-off was refused ("obstacle beside the rear
+  // of the robot, not backing off further") until the goal aborted "stuck". A disc turns in place sweeping nothing new:
+  // turned to face along the wall it reverses along it.
+  CostGrid costs = corridor();
+  const MovableObject barrel = box(8, 2.05, 1.15, 2.55, 1.65, 0.0);  // in front of the robot, below to the right
+  markLethal(&costs, barrel, 0.0);
+  const SearchGrid grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  const Eigen::Vector2d p(1.95, 1.93);  // the rim 0.07 m below the top wall's lethal row
+  const Eigen::Vector2d heading(std::cos(-40.0 * M_PI / 180.0), std::sin(-40.0 * M_PI / 180.0));
+  BackOffCheck check;
+  check.pushed_object = 8;
+  ASSERT_NE(backOffRefusal(grid, p, heading, {}, check), nullptr) << "reversing up and to the left, into the wall";
+  double turn = 0.0;
+  ASSERT_TRUE(backOffTurn(grid, p, heading, {}, check, M_PI / 3.0, M_PI / 12.0, &turn));
+  EXPECT_GT(turn, 0.0) << "to the left: turning right takes the rear further into the wall";
+  EXPECT_LE(turn, 45.0 * M_PI / 180.0 + 1e-9) << "the smallest turn that frees the reverse";
+  const Eigen::Vector2d turned(std::cos(-40.0 * M_PI / 180.0 + turn), std::sin(-40.0 * M_PI / 180.0 + turn));
+  EXPECT_EQ(backOffRefusal(grid, p, turned, {}, check), nullptr);
+  EXPECT_GT(turned.dot(heading), 0.5) << "the reverse still leads away from the barrel in front";
+  // A vase where that reverse would lead refuses it, and the turns further left with it: the wall refuses those to the
+  // right, so no turn frees the back-off.
+  const MovableObject vase = box(9, 1.35, 1.75, 1.5, 1.9, 0.0);
+  EXPECT_NE(backOffRefusal(grid, p, turned, { vase.footprint }, check), nullptr) << "the vase behind it";
+  double fragile_turn = 0.0;
+  EXPECT_FALSE(backOffTurn(grid, p, heading, { vase.footprint }, check, M_PI / 3.0, M_PI / 12.0, &fragile_turn));
+  // Walled in all round, no turn frees it.
+  CostGrid closed = corridor();
+  markLethal(&closed, box(10, 1.5, 1.3, 1.62, 2.3, 0.0), 0.0);
+  markLethal(&closed, box(11, 1.5, 1.3, 2.6, 1.62, 0.0), 0.0);
+  EXPECT_FALSE(backOffTurn(buildSearchGrid(closed, {}, {}, SearchGridParams()), { 1.9, 1.93 }, heading, {}, check,
+                           M_PI / 3.0, M_PI / 12.0, &turn));
+  EXPECT_FALSE(backOffTurn(grid, p, heading, {}, check, M_PI / 3.0, 0.0, &turn)) << "no step, no turn";
+}
+
 TEST(PathTools, ARedirectTakesOnlyASideTheRobotCanStandBehind)
 {
   // random:98 (session 19): pushed onto the goal along the corridor, a box near the bottom wall was redirected up,
