@@ -627,10 +627,10 @@ TEST(PathTools, ABackOffStopsBeforeTheDiscReversesIntoAnObstacleBesideTheRayBehi
 
 TEST(PathTools, ABackOffRefusedBesideAWallTurnsInPlaceUntilTheReverseLeadsAlongIt)
 {
-  // random:55 (session 22): wedged between the top wall and a heavy barrel it had pushed at, the robot faced down and
-  // to the right, so that reversing took its rear into the wall; every back-off was refused ("obstacle beside the rear
-  // of the robot, not backing off further") until the goal aborted "stuck". A disc turns in place sweeping nothing new:
-  // turned to face along the wall it reverses along it.
+  // random:55 (session 22): wedged between the top wall and a heavy barrel, every back-off was refused ("obstacle
+  // beside the rear of the robot, not backing off further") until the goal aborted "stuck". A geometry like its (from
+  // the trajectory picture): facing down and to the right, reversing takes the rear into the wall. A disc turns in
+  // place sweeping nothing new: turned to face along the wall it reverses along it.
   CostGrid costs = corridor();
   const MovableObject barrel = box(8, 2.05, 1.15, 2.55, 1.65, 0.0);  // in front of the robot, below to the right
   markLethal(&costs, barrel, 0.0);
