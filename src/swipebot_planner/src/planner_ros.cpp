@@ -1355,8 +1355,8 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
           backOffTurn(grid_, robot, heading, fragile, check, config_.node.back_off_turn_max, kBackOffTurnStep, &turn))
       {
         // The disc sweeps nothing new as it turns (random:55 and 117: wedged with a wall beside the rear).
-        const double speed = std::min(config_.pursuit.max_angular_speed, config_.pursuit.rotate_gain * std::abs(turn));
-        cmd.angular = std::copysign(speed, turn);
+        cmd.angular = std::clamp(config_.pursuit.rotate_gain * turn, -config_.pursuit.max_angular_speed,
+                                 config_.pursuit.max_angular_speed);  // as the pursuit turns on the spot
         ROS_WARN_THROTTLE(1.0, "planner: %s: turning %.0f degrees in place to back off", refusal, turn * 180.0 / M_PI);
       }
       else
