@@ -29,7 +29,9 @@ cloud:
   min_fragile_range: 0.4     # m from the camera: nearer fragile-class points are dropped (a close-up of the object being
                              #   lined up behind or pushed is where the labels are least reliable: a phantom "vase" is a
                              #   keep-out in front of the robot; a real one was seen from farther and stays tracked)
-  min_confidence: 0.5        # object points with a lower label confidence are dropped
+  min_confidence: 0.7        # object points with a lower label confidence (softmax probability) are dropped: at 0.5
+                             #   the shipped CNN's unsure pixels made phantoms (paper_2 seed 0: a piece of the barrel
+                             #   as a movable object, 12 ids for 3 objects); the oracle's confidence is 1.0
   voxel_leaf: 0.04           # m, per-class voxel size (downsampling before SOR)
   sor_mean_k: 8              # Statistical Outlier Removal neighbours (0 = off)
   sor_stddev: 1.0            # SOR threshold, standard deviations of the mean neighbour distance

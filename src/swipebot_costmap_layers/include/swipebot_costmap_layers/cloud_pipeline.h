@@ -64,7 +64,7 @@ struct CloudPipelineParams
   /// (patches of the box being pushed called "glass vase"), and a phantom fragile object is a lethal
   /// keep-out in front of the robot. A real one was seen from farther (the tracker keeps it). 0 = off.
   double min_fragile_range{ 0.4 };
-  double min_confidence{ 0.5 };      ///< object points with a lower confidence are ignored
+  double min_confidence{ 0.7 };      ///< object points with a lower confidence are ignored
   double voxel_leaf{ 0.04 };         ///< m, per-class voxel size
   int sor_mean_k{ 8 };               ///< SOR neighbours; 0 disables SOR
   double sor_stddev{ 1.0 };          ///< SOR threshold in standard deviations
