@@ -39,6 +39,9 @@ push_max_jams: 2                # jams per object before its next stall counts a
 push_max_jams_moved: 4          # the same for an object that moved push_jam_distance in a push of this goal: it is light
                                 #   enough, so its stalls without moving are jams too (wedged: something unseen holds
                                 #   it that way) until these run out; then it is reported too heavy after all
+push_max_line_ups: 3            # back-offs (stuck, oscillating) on the way to one pre-push pose, its push direction
+                                #   within 45 degrees, before that way in is given up like one dithered at for
+                                #   oscillation_timeout (a jam, or too heavy once they ran out); 0 = off
 push_redirect_distance: 1.0     # m: an object pushed this far in one push with the plan still through it is driven
                                 #   ahead, not out of the way: when another face within 90 degrees pushes clear,
                                 #   push it that way, like after a jam (0 = off; counts towards push_max_jams)

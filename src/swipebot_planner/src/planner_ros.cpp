@@ -50,11 +50,11 @@ std::string NodeParams::validate() const
     return "push_run_up, push_snap_angle, push_sweep_distance and push_wall_clearance must be >= 0, "
            "push_lateral_tolerance > 0";
   }
-  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || push_max_jams_moved < 0 || !(push_redirect_distance >= 0.0) ||
-      !(push_block_distance >= 0.0))
+  if (!(push_jam_distance > 0.0) || push_max_jams < 0 || push_max_jams_moved < 0 || push_max_line_ups < 0 ||
+      !(push_redirect_distance >= 0.0) || !(push_block_distance >= 0.0))
   {
-    return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_redirect_distance and "
-           "push_block_distance >= 0";
+    return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_max_line_ups, "
+           "push_redirect_distance and push_block_distance >= 0";
   }
   if (push_heavy_retries < 0)
   {
@@ -122,6 +122,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_jam_distance", n.push_jam_distance);
   get("push_max_jams", n.push_max_jams);
   get("push_max_jams_moved", n.push_max_jams_moved);
+  get("push_max_line_ups", n.push_max_line_ups);
   get("push_redirect_distance", n.push_redirect_distance);
   get("push_block_distance", n.push_block_distance);
   get("push_heavy_retries", n.push_heavy_retries);
@@ -270,6 +271,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     planner_(config.astar),
     approach_planner_(config.astar),
     outcome_planner_(config.astar),
+    line_ups_(config.node.push_max_line_ups),
     jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
@@ -388,6 +390,7 @@ void PlannerRos::goalCallback()
   way_opens_.clear();
   outcome_released_.clear();
   latched_since_.clear();
+  line_ups_.reset();
   lined_up_.clear();
   jams_.reset();
   heavy_verdicts_.reset();
@@ -585,6 +588,7 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   failing_since_ = ros::Time();
   route_ = chooseRoute(start, std::move(fresh));
   path_ = route_;
+  lining_up_ = 0;
   if (config_.node.align_push)
   {
     const size_t set_aside = set_aside_.size();
@@ -780,6 +784,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   aligned.push_back(through);
   aligned.insert(aligned.end(), rest.begin(), rest.end());
   path_ = std::move(aligned);
+  lining_up_ = id;
 }
 
 PlanningWorld PlannerRos::lookAheadWorld(const Eigen::Vector2d& robot, const Eigen::Vector2d& goal) const
@@ -1200,6 +1205,19 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       }
     }
   }
+  // A back-off on the way to a pre-push pose; push_max_line_ups of them for one direction give that way in up.
+  // Counted for the object lined up behind: the way to its pre-push pose may cross another's zone (random:52: the
+  // 119 kg box beside the 3 kg one to be pushed), which the supervisor then names.
+  uint32_t no_way_in = 0;
+  if (decision_.approached != 0 && push_dirs_.count(lining_up_) &&
+      line_ups_.backedOff(lining_up_, push_dirs_[lining_up_]))
+  {
+    no_way_in = lining_up_;
+  }
+  else if (decision_.mode == Mode::kPushing)
+  {
+    line_ups_.pushed(decision_.pushed_object);
+  }
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =
       decision_.report_too_heavy ? findObject(decision_.heavy_object) : nullptr;
@@ -1251,17 +1269,26 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     std::snprintf(jam, sizeof(jam), "object %u wedged (it moved under an earlier push: not too heavy)", stalled->id);
   }
-  else if (decision_.oscillating && push_dirs_.count(decision_.pushed_object) &&
-           latchedFor(decision_.pushed_object, now) >= config_.supervisor.oscillation_timeout)
+  else if (no_way_in != 0 || (decision_.oscillating && push_dirs_.count(decision_.pushed_object) &&
+                              latchedFor(decision_.pushed_object, now) >= config_.supervisor.oscillation_timeout))
   {
-    // Dithering on the way to the pre-push pose of this push for all the oscillation window: that way in is not
-    // there. Another direction, while jams are left; then nothing can push it from here and it is reported like a
-    // too-heavy one. (Dithering that began before this direction was chosen is a plain back-off.)
-    const uint32_t id = decision_.pushed_object;
+    // Dithering on the way to the pre-push pose of this push for all the oscillation window, or backing off on the
+    // way there push_max_line_ups times: that way in is not there. Another direction, while jams are left; then
+    // nothing can push it from here and it is reported like a too-heavy one. (Dithering that began before this
+    // direction was chosen is a plain back-off.)
+    const uint32_t id = no_way_in != 0 ? no_way_in : decision_.pushed_object;
     stalled = findObject(id);
     if (jams_.blocked(id, push_dirs_[id]))
     {
-      std::snprintf(jam, sizeof(jam), "object %u cannot be lined up behind", id);
+      if (no_way_in != 0)
+      {
+        std::snprintf(jam, sizeof(jam), "object %u cannot be lined up behind after %d back-offs on the way in", id,
+                      config_.node.push_max_line_ups);
+      }
+      else
+      {
+        std::snprintf(jam, sizeof(jam), "object %u cannot be lined up behind", id);
+      }
     }
     else if (stalled)
     {

@@ -441,8 +441,11 @@ Decision PushSupervisor::update(const Observation& obs)
       char reason[128];
       std::snprintf(reason, sizeof(reason), "no progress: moved < %.2f m in %.1f s while %s", params_.progress_distance,
                     obs.now - since, modeName(mode_));
+      const uint32_t approached = mode_ == Mode::kApproaching ? obs.path_object : 0;
       pushed_object_ = 0;
-      return recover(obs, reason);
+      Decision d = recover(obs, reason);
+      d.approached = d.mode == Mode::kBackingOff ? approached : 0;
+      return d;
     }
     if (oscillating(obs))
     {
@@ -457,8 +460,10 @@ Decision PushSupervisor::update(const Observation& obs)
       }
       oscillation_position_ = obs.position;
       oscillation_time_ = obs.now;
+      const uint32_t approached = mode_ == Mode::kApproaching ? obs.path_object : 0;
       Decision d = recover(obs, reason);
       d.oscillating = d.mode == Mode::kBackingOff;
+      d.approached = d.oscillating ? approached : 0;
       return d;
     }
   }
@@ -647,6 +652,41 @@ int HeavyVerdicts::count(uint32_t id) const
 {
   const auto it = directions_.find(id);
   return it == directions_.end() ? 0 : static_cast<int>(it->second.size());
+}
+
+LineUps::LineUps(int max_back_offs) : max_back_offs_(max_back_offs)
+{
+}
+
+void LineUps::reset()
+{
+  tries_.clear();
+}
+
+bool LineUps::backedOff(uint32_t id, const Eigen::Vector2d& direction)
+{
+  Tries& tries = tries_[id];
+  if (tries.back_offs == 0 || tries.direction.dot(direction) <= kCos45)
+  {
+    tries = { direction, 0 };
+  }
+  if (max_back_offs_ <= 0 || ++tries.back_offs < max_back_offs_)
+  {
+    return false;
+  }
+  tries.back_offs = 0;
+  return true;
+}
+
+void LineUps::pushed(uint32_t id)
+{
+  tries_.erase(id);
+}
+
+int LineUps::count(uint32_t id) const
+{
+  const auto it = tries_.find(id);
+  return it == tries_.end() ? 0 : it->second.back_offs;
 }
 
 }  // namespace swipebot_planner

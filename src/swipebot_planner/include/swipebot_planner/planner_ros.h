@@ -60,6 +60,8 @@ struct NodeParams
   double push_jam_distance = 0.2;         // m: a stalled push after the object moved this far is a jam, not too heavy
   int push_max_jams = 2;                  // jams per object (each pushes it another way next) before too heavy
   int push_max_jams_moved = 4;            // the same for an object that moved push_jam_distance in a push
+  int push_max_line_ups = 3;              // back-offs on the way to one pre-push pose (one direction) before that way
+                                          //   in is given up like one dithered at for oscillation_timeout (0 = off)
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
@@ -225,8 +227,10 @@ private:
     ros::Time since;            // first latched (again within 45 degrees of it after back-offs since)
   };
   std::map<uint32_t, LatchedSince> latched_since_;  // how long the robot has tried this way in (oscillation)
+  LineUps line_ups_;                                // back-offs on the way to each pre-push pose (push_max_line_ups)
   JamMemory jams_;                                  // stalled pushes of objects that had moved: push another way
   std::set<uint32_t> lined_up_;                     // objects the robot is lined up behind (hysteresis)
+  uint32_t lining_up_ = 0;                          // the object whose pre-push pose path_ leads to (alignPush)
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
   RotateRecovery rotate_recovery_;  // a turn in place to look round before a goal aborts for want of a path

@@ -101,6 +101,8 @@ struct Decision
   bool oscillating = false;   // this cycle: the robot dithered in place approaching pushed_object (0 = none)
   bool hazard = false;        // this cycle: the push of pushed_object stopped for Observation::push_hazard (reason)
   bool contact_step = false;  // this cycle: the push of pushed_object stopped on a rise of the current (reason)
+  uint32_t approached = 0;    // this cycle: a back-off (stuck, oscillating) began while approaching this object (the
+                              //   next on the path; 0 = none)
   std::string reason;         // why the robot backs off, e.g. "current 9.8 A > 7.2 A for 0.6 s", or (mode failed)
                               // why it gave up, e.g. "stuck: 9 back-offs ..."; empty for a failed plan
 };
@@ -288,6 +290,40 @@ private:
   std::vector<uint32_t> lethal_;  // verdicts in force, in the order found (latest last)
   std::map<uint32_t, std::vector<Eigen::Vector2d>> directions_;
   std::set<uint32_t> withdrawn_;
+};
+
+/**
+ * Back-offs on the way to an object's pre-push pose, counted per push direction. The oscillation window catches a
+ * way in that is not there only while one latch of the direction spans it; stuck back-offs (8 s) in between restart
+ * the window (random:52, session 23: 8 back-offs and 83 s before "cannot be lined up behind"). Counted instead, the
+ * way in is given up after max_back_offs of them.
+ */
+class LineUps
+{
+public:
+  /** max_back_offs: back-offs per object and direction before it is given up (0 = never). */
+  explicit LineUps(int max_back_offs = 3);
+  /** Forget everything (new goal). */
+  void reset();
+  /**
+   * The robot backed off on the way to the pre-push pose of a push of id along direction (unit): true when that
+   * makes max_back_offs for this direction (within 45 degrees of the one counted; another direction counts
+   * afresh), which then starts again from zero.
+   */
+  bool backedOff(uint32_t id, const Eigen::Vector2d& direction);
+  /** id is being pushed (it was lined up behind): its count starts afresh. */
+  void pushed(uint32_t id);
+  /** Back-offs counted for id's current direction. */
+  int count(uint32_t id) const;
+
+private:
+  struct Tries
+  {
+    Eigen::Vector2d direction;  // unit
+    int back_offs = 0;
+  };
+  int max_back_offs_;
+  std::map<uint32_t, Tries> tries_;
 };
 
 }  // namespace swipebot_planner

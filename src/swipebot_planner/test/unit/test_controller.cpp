@@ -480,6 +480,7 @@ TEST(PushSupervisor, DitheringWhileApproachingOscillatesAndNamesTheObject)
   ASSERT_EQ(d.mode, Mode::kBackingOff) << "never noticed";
   EXPECT_TRUE(d.oscillating);
   EXPECT_EQ(d.pushed_object, 7u);
+  EXPECT_EQ(d.approached, 7u) << "a back-off on the way to its pre-push pose";
   EXPECT_FALSE(d.report_too_heavy);
   EXPECT_NEAR(t, sup.params().oscillation_timeout, 0.2);
   EXPECT_NE(d.reason.find("oscillating"), std::string::npos) << d.reason;
@@ -506,6 +507,69 @@ TEST(PushSupervisor, DitheringWhileApproachingOscillatesAndNamesTheObject)
   EXPECT_NE(runUntilBackOff(&never, &t, 60.0, wiggling).mode, Mode::kBackingOff);
   off.oscillation_distance = 0.0;
   EXPECT_NE(off.validate(), "");
+}
+
+TEST(PushSupervisor, AStuckApproachNamesTheObjectApproachedAndAStuckFollowNone)
+{
+  // Held still two metres before object 7 (a corner of the way to its pre-push pose): stuck, a back-off that names
+  // the object approached, though no push of it is under way.
+  PushSupervisor sup;
+  double t = 0.0;
+  const Decision d = runUntilBackOff(&sup, &t, 30.0,
+                                     [](double now)
+                                     {
+                                       Observation o = pushingObs(now, 1.0, 1.0);
+                                       o.distance_to_object = 2.0;
+                                       return o;
+                                     });
+  ASSERT_EQ(d.mode, Mode::kBackingOff) << "never noticed";
+  EXPECT_NE(d.reason.find("no progress"), std::string::npos) << d.reason;
+  EXPECT_EQ(d.approached, 7u);
+  EXPECT_EQ(d.pushed_object, 0u);
+  EXPECT_FALSE(d.oscillating);
+  // The same with no object on the path (following): nothing approached.
+  PushSupervisor follow;
+  t = 0.0;
+  const Decision f = runUntilBackOff(&follow, &t, 30.0,
+                                     [](double now)
+                                     {
+                                       Observation o = pushingObs(now, 1.0, 1.0);
+                                       o.path_object = 0;
+                                       o.distance_to_object = 2.0;
+                                       return o;
+                                     });
+  ASSERT_EQ(f.mode, Mode::kBackingOff);
+  EXPECT_EQ(f.approached, 0u);
+}
+
+TEST(LineUps, BackOffsOnTheWayToOnePrePushPoseGiveItUpAfterTheMaximum)
+{
+  LineUps line_ups(3);
+  const Eigen::Vector2d down(0.23, -0.97);  // random:52: re-latched within a few degrees after each back-off
+  EXPECT_FALSE(line_ups.backedOff(1, down));
+  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(0.22, -0.98).normalized()));
+  EXPECT_EQ(line_ups.count(1), 2);
+  EXPECT_EQ(line_ups.count(2), 0) << "per object";
+  EXPECT_TRUE(line_ups.backedOff(1, down)) << "the third back-off";
+  EXPECT_EQ(line_ups.count(1), 0) << "counted afresh once given up";
+  // Another direction (more than 45 degrees off) counts afresh.
+  EXPECT_FALSE(line_ups.backedOff(1, down));
+  EXPECT_FALSE(line_ups.backedOff(1, down));
+  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(-0.04, 1.0).normalized()));
+  EXPECT_EQ(line_ups.count(1), 1);
+  // A push (lined up at last) starts it afresh, as does a new goal.
+  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(-0.04, 1.0).normalized()));
+  line_ups.pushed(1);
+  EXPECT_EQ(line_ups.count(1), 0);
+  EXPECT_FALSE(line_ups.backedOff(3, down));
+  line_ups.reset();
+  EXPECT_EQ(line_ups.count(3), 0);
+  // 0 = never given up.
+  LineUps never(0);
+  for (int i = 0; i < 10; ++i)
+  {
+    EXPECT_FALSE(never.backedOff(1, down));
+  }
 }
 
 TEST(PushSupervisor, APushRestartsTheOscillationClock)
