@@ -41,7 +41,8 @@ push_max_jams_moved: 4          # the same for an object that moved push_jam_dis
                                 #   it that way) until these run out; then it is reported too heavy after all
 push_max_line_ups: 3            # back-offs (stuck, oscillating) on the way to one pre-push pose, its push direction
                                 #   within 45 degrees, before that way in is given up like one dithered at for
-                                #   oscillation_timeout (a jam, or too heavy once they ran out); 0 = off
+                                #   oscillation_timeout (a jam, or too heavy once they ran out); a stall short of the
+                                #   object counts, a push that moved it 0.2 m (push_jam_distance) counts afresh; 0 = off
 push_redirect_distance: 1.0     # m: an object pushed this far in one push with the plan still through it is driven
                                 #   ahead, not out of the way: when another face within 90 degrees pushes clear,
                                 #   push it that way, like after a jam (0 = off; counts towards push_max_jams)

@@ -271,7 +271,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
     planner_(config.astar),
     approach_planner_(config.astar),
     outcome_planner_(config.astar),
-    line_ups_(config.node.push_max_line_ups),
+    line_ups_(config.node.push_max_line_ups, config.node.push_jam_distance),
     jams_(config.node.push_jam_distance, config.node.push_max_jams, config.node.push_max_jams_moved),
     pursuit_(config.pursuit),
     supervisor_(config.supervisor),
@@ -1205,18 +1205,19 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       }
     }
   }
-  // A back-off on the way to a pre-push pose; push_max_line_ups of them for one direction give that way in up.
-  // Counted for the object lined up behind: the way to its pre-push pose may cross another's zone (random:52: the
-  // 119 kg box beside the 3 kg one to be pushed), which the supervisor then names.
+  // A back-off on the way to a pre-push pose; push_max_line_ups of them for one direction, the object not moved in
+  // between, give that way in up. Counted for the object lined up behind: the way to its pre-push pose may cross
+  // another's zone (random:52: the 119 kg box beside the 3 kg one to be pushed), which the supervisor then names.
   uint32_t no_way_in = 0;
-  if (decision_.approached != 0 && push_dirs_.count(lining_up_) &&
-      line_ups_.backedOff(lining_up_, push_dirs_[lining_up_]))
+  if (decision_.approached != 0 && push_dirs_.count(lining_up_))
   {
-    no_way_in = lining_up_;
-  }
-  else if (decision_.mode == Mode::kPushing)
-  {
-    line_ups_.pushed(decision_.pushed_object);
+    if (const swipebot_msgs::SemanticObject* o = findObject(lining_up_))
+    {
+      if (line_ups_.backedOff(lining_up_, push_dirs_[lining_up_], Eigen::Vector2d(o->centroid.x, o->centroid.y)))
+      {
+        no_way_in = lining_up_;
+      }
+    }
   }
   double moved = 0.0;
   const swipebot_msgs::SemanticObject* stalled =

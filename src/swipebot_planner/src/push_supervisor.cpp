@@ -252,8 +252,11 @@ Decision PushSupervisor::stall(const Observation& obs, const std::string& reason
     // turning in behind it). Nothing is known about the object; back off as from a stuck approach.
     char text[64];
     std::snprintf(text, sizeof(text), ", %.2f m short of object %u", obs.object_gap, pushed_object_);
+    const uint32_t approached = pushed_object_;  // still on the way to it (random:57: 0.27 m short, twice)
     pushed_object_ = 0;
-    return recover(obs, reason + text);
+    Decision d = recover(obs, reason + text);
+    d.approached = d.mode == Mode::kBackingOff ? approached : 0;
+    return d;
   }
   return backOff(obs, reason, true);
 }
@@ -654,7 +657,8 @@ int HeavyVerdicts::count(uint32_t id) const
   return it == directions_.end() ? 0 : static_cast<int>(it->second.size());
 }
 
-LineUps::LineUps(int max_back_offs) : max_back_offs_(max_back_offs)
+LineUps::LineUps(int max_back_offs, double moved_distance)
+  : max_back_offs_(max_back_offs), moved_distance_(moved_distance)
 {
 }
 
@@ -663,12 +667,13 @@ void LineUps::reset()
   tries_.clear();
 }
 
-bool LineUps::backedOff(uint32_t id, const Eigen::Vector2d& direction)
+bool LineUps::backedOff(uint32_t id, const Eigen::Vector2d& direction, const Eigen::Vector2d& centroid)
 {
   Tries& tries = tries_[id];
-  if (tries.back_offs == 0 || tries.direction.dot(direction) <= kCos45)
+  if (tries.back_offs == 0 || tries.direction.dot(direction) <= kCos45 ||
+      (centroid - tries.centroid).norm() >= moved_distance_)
   {
-    tries = { direction, 0 };
+    tries = { direction, centroid, 0 };
   }
   if (max_back_offs_ <= 0 || ++tries.back_offs < max_back_offs_)
   {
@@ -676,11 +681,6 @@ bool LineUps::backedOff(uint32_t id, const Eigen::Vector2d& direction)
   }
   tries.back_offs = 0;
   return true;
-}
-
-void LineUps::pushed(uint32_t id)
-{
-  tries_.erase(id);
 }
 
 int LineUps::count(uint32_t id) const

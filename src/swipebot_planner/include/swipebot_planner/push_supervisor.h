@@ -296,23 +296,24 @@ private:
  * Back-offs on the way to an object's pre-push pose, counted per push direction. The oscillation window catches a
  * way in that is not there only while one latch of the direction spans it; stuck back-offs (8 s) in between restart
  * the window (random:52, session 23: 8 back-offs and 83 s before "cannot be lined up behind"). Counted instead, the
- * way in is given up after max_back_offs of them.
+ * way in is given up after max_back_offs of them. A push that moved the object counts afresh; one that stalled short
+ * of it (random:57: the robot 0.27 m short, held by something else) is another back-off on the way in.
  */
 class LineUps
 {
 public:
-  /** max_back_offs: back-offs per object and direction before it is given up (0 = never). */
-  explicit LineUps(int max_back_offs = 3);
+  /** max_back_offs: back-offs per object and direction before it is given up (0 = never); moved_distance: m the
+   *  object's centroid moves between two back-offs for the count to start afresh (a push got it under way). */
+  explicit LineUps(int max_back_offs = 3, double moved_distance = 0.2);
   /** Forget everything (new goal). */
   void reset();
   /**
-   * The robot backed off on the way to the pre-push pose of a push of id along direction (unit): true when that
-   * makes max_back_offs for this direction (within 45 degrees of the one counted; another direction counts
-   * afresh), which then starts again from zero.
+   * The robot backed off on the way to the pre-push pose of a push of id along direction (unit), id's centroid now
+   * at centroid: true when that makes max_back_offs for this direction (within 45 degrees of the one counted) with
+   * the object within moved_distance of where it was at the first of them; another direction, or the object moved,
+   * counts afresh. Given up, the count starts again from zero.
    */
-  bool backedOff(uint32_t id, const Eigen::Vector2d& direction);
-  /** id is being pushed (it was lined up behind): its count starts afresh. */
-  void pushed(uint32_t id);
+  bool backedOff(uint32_t id, const Eigen::Vector2d& direction, const Eigen::Vector2d& centroid);
   /** Back-offs counted for id's current direction. */
   int count(uint32_t id) const;
 
@@ -320,9 +321,11 @@ private:
   struct Tries
   {
     Eigen::Vector2d direction;  // unit
+    Eigen::Vector2d centroid;   // the object's, at the first back-off counted
     int back_offs = 0;
   };
   int max_back_offs_;
+  double moved_distance_;
   std::map<uint32_t, Tries> tries_;
 };
 

@@ -337,6 +337,7 @@ TEST(PushSupervisor, AStallAwayFromTheObjectIsNotTheObjects)
   EXPECT_EQ(d.heavy_object, 0u);
   EXPECT_NE(d.reason.find("> 7.2 A"), std::string::npos) << d.reason;
   EXPECT_NE(d.reason.find("0.43 m short of object 7"), std::string::npos) << d.reason;
+  EXPECT_EQ(d.approached, 7u) << "still on the way to its pre-push pose: a back-off on the way in";
 
   int back_offs = 1;
   for (; t < 2000.0 && d.mode != Mode::kFailed; t += 0.02)
@@ -544,31 +545,35 @@ TEST(PushSupervisor, AStuckApproachNamesTheObjectApproachedAndAStuckFollowNone)
 
 TEST(LineUps, BackOffsOnTheWayToOnePrePushPoseGiveItUpAfterTheMaximum)
 {
-  LineUps line_ups(3);
+  LineUps line_ups(3, 0.2);
   const Eigen::Vector2d down(0.23, -0.97);  // random:52: re-latched within a few degrees after each back-off
-  EXPECT_FALSE(line_ups.backedOff(1, down));
-  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(0.22, -0.98).normalized()));
+  const Eigen::Vector2d at(3.3, -0.3);
+  EXPECT_FALSE(line_ups.backedOff(1, down, at));
+  // Re-latched a few degrees off; a push that stalled short of it nudged it 5 cm: the same way in.
+  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(0.22, -0.98).normalized(), at + Eigen::Vector2d(0.05, 0.0)));
   EXPECT_EQ(line_ups.count(1), 2);
   EXPECT_EQ(line_ups.count(2), 0) << "per object";
-  EXPECT_TRUE(line_ups.backedOff(1, down)) << "the third back-off";
+  EXPECT_TRUE(line_ups.backedOff(1, down, at)) << "the third back-off";
   EXPECT_EQ(line_ups.count(1), 0) << "counted afresh once given up";
   // Another direction (more than 45 degrees off) counts afresh.
-  EXPECT_FALSE(line_ups.backedOff(1, down));
-  EXPECT_FALSE(line_ups.backedOff(1, down));
-  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(-0.04, 1.0).normalized()));
+  EXPECT_FALSE(line_ups.backedOff(1, down, at));
+  EXPECT_FALSE(line_ups.backedOff(1, down, at));
+  const Eigen::Vector2d up = Eigen::Vector2d(-0.04, 1.0).normalized();
+  EXPECT_FALSE(line_ups.backedOff(1, up, at));
   EXPECT_EQ(line_ups.count(1), 1);
-  // A push (lined up at last) starts it afresh, as does a new goal.
-  EXPECT_FALSE(line_ups.backedOff(1, Eigen::Vector2d(-0.04, 1.0).normalized()));
-  line_ups.pushed(1);
-  EXPECT_EQ(line_ups.count(1), 0);
-  EXPECT_FALSE(line_ups.backedOff(3, down));
+  // A push that moved it (0.2 m) starts it afresh, as does a new goal.
+  EXPECT_FALSE(line_ups.backedOff(1, up, at));
+  EXPECT_EQ(line_ups.count(1), 2);
+  EXPECT_FALSE(line_ups.backedOff(1, up, at + Eigen::Vector2d(0.0, 0.25))) << "moved: the first of a new count";
+  EXPECT_EQ(line_ups.count(1), 1);
+  EXPECT_FALSE(line_ups.backedOff(3, down, at));
   line_ups.reset();
   EXPECT_EQ(line_ups.count(3), 0);
   // 0 = never given up.
   LineUps never(0);
   for (int i = 0; i < 10; ++i)
   {
-    EXPECT_FALSE(never.backedOff(1, down));
+    EXPECT_FALSE(never.backedOff(1, down, at));
   }
 }
 
