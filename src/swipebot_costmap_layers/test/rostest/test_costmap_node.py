@@ -172,12 +172,18 @@ class TestCostmapNode(unittest.TestCase):
     def test_1_layers_and_objects(self):
         layers = ("static", "movable", "action_cost")
         # The cloud and the scan arrive on their own topics: wait for a costmap that has both (the box seen,
-        # the wall's LIDAR hits marked), not just the first one with the box.
+        # the wall's LIDAR hits marked), not just the first one with the box. Each layer's grid is its own topic
+        # too: wait until the movable and action-cost grids have the box (a fresh clone's make test once held an
+        # action-cost grid from an update before the box was confirmed: 0 where 8 was due).
         s = self.wait_for(
             lambda s: (
-                self.box_seen(s) and all(k in s for k in layers) and cell(s["combined"], WALL_X + 0.01, 0.5) == 100
+                self.box_seen(s)
+                and all(k in s for k in layers)
+                and cell(s["combined"], WALL_X + 0.01, 0.5) == 100
+                and cell(s["movable"], 1.8, 0.0) > 0
+                and cell(s["action_cost"], 1.8, 0.0) > 0
             ),
-            "layers, the box and the wall's LIDAR hits",
+            "layers, the box in each and the wall's LIDAR hits",
         )
         obj = s["objects"].objects[0]
         self.assertEqual(s["objects"].header.frame_id, "map")
