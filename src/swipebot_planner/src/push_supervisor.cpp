@@ -220,7 +220,7 @@ Decision PushSupervisor::backOff(const Observation& obs, const std::string& reas
   return d;
 }
 
-Decision PushSupervisor::recover(const Observation& obs, const std::string& reason)
+Decision PushSupervisor::recover(const Observation& obs, const std::string& reason, uint32_t approached)
 {
   if (recoveries_ == 0)
   {
@@ -241,7 +241,9 @@ Decision PushSupervisor::recover(const Observation& obs, const std::string& reas
     pushed_object_ = 0;
     return d;
   }
-  return backOff(obs, reason, false);
+  Decision d = backOff(obs, reason, false);
+  d.approached = d.mode == Mode::kBackingOff ? approached : 0;
+  return d;
 }
 
 Decision PushSupervisor::stall(const Observation& obs, const std::string& reason)
@@ -254,9 +256,7 @@ Decision PushSupervisor::stall(const Observation& obs, const std::string& reason
     std::snprintf(text, sizeof(text), ", %.2f m short of object %u", obs.object_gap, pushed_object_);
     const uint32_t approached = pushed_object_;  // still on the way to it (random:57: 0.27 m short, twice)
     pushed_object_ = 0;
-    Decision d = recover(obs, reason + text);
-    d.approached = d.mode == Mode::kBackingOff ? approached : 0;
-    return d;
+    return recover(obs, reason + text, approached);
   }
   return backOff(obs, reason, true);
 }
@@ -446,9 +446,7 @@ Decision PushSupervisor::update(const Observation& obs)
                     obs.now - since, modeName(mode_));
       const uint32_t approached = mode_ == Mode::kApproaching ? obs.path_object : 0;
       pushed_object_ = 0;
-      Decision d = recover(obs, reason);
-      d.approached = d.mode == Mode::kBackingOff ? approached : 0;
-      return d;
+      return recover(obs, reason, approached);
     }
     if (oscillating(obs))
     {
@@ -463,10 +461,8 @@ Decision PushSupervisor::update(const Observation& obs)
       }
       oscillation_position_ = obs.position;
       oscillation_time_ = obs.now;
-      const uint32_t approached = mode_ == Mode::kApproaching ? obs.path_object : 0;
-      Decision d = recover(obs, reason);
+      Decision d = recover(obs, reason, mode_ == Mode::kApproaching ? obs.path_object : 0);
       d.oscillating = d.mode == Mode::kBackingOff;
-      d.approached = d.oscillating ? approached : 0;
       return d;
     }
   }

@@ -132,8 +132,9 @@ private:
   Decision backOff(const Observation& obs, const std::string& reason, bool report);
   /** A stalled push (reason): backOff reporting the object, or recover() when the robot is not at it. */
   Decision stall(const Observation& obs, const std::string& reason);
-  /** A back-off while following/approaching (reason): backOff, or mode failed once max_recoveries ran out. */
-  Decision recover(const Observation& obs, const std::string& reason);
+  /** A back-off while following/approaching (reason): backOff, or mode failed once max_recoveries ran out.
+   *  approached: the object the robot was on its way to (Decision::approached of the back-off; 0 = none). */
+  Decision recover(const Observation& obs, const std::string& reason, uint32_t approached);
   void resetProgress(const Observation& obs);
   /** True when asked to drive but moved less than progress_distance for progress_timeout. */
   bool stalled(const Observation& obs);
