@@ -86,6 +86,12 @@ push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, 
                                 #   along the plan's crossing of the object, then from its centroid towards the goal,
                                 #   each if more than this from every face tried (random:54: a box 32 degrees askew in
                                 #   a wall's corner leaves it only along the corridor) (0 = off)
+push_peek: true                 # while the goal is unseen, before the first push of an object drive to a place beside
+                                #   its front face (push-free) and face along the push: what the object hides from
+                                #   behind it (the gap it would be driven into, a vase) comes into view first
+push_peek_clearance: 0.15       # m: the robot's rim off the object's side there
+push_peek_max_distance: 3.0     # m: the longest drive there that is made
+push_peek_timeout: 20.0         # s: a look not done by then is given up
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

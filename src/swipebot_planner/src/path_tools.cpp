@@ -725,6 +725,47 @@ bool redirectSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& fo
   return false;
 }
 
+PeekViews peekViews(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double radius,
+                    double clearance, double look_ahead)
+{
+  const PushLine line = pushLine(footprint, direction);
+  const Eigen::Vector2d normal(-direction.y(), direction.x());
+  double left = 0.0, right = 0.0;  // the footprint's extent either side of the push line
+  for (const auto& v : footprint)
+  {
+    left = std::max(left, (v - line.centroid).dot(normal));
+    right = std::min(right, (v - line.centroid).dot(normal));
+  }
+  PeekViews views;
+  views.look = line.centroid + direction * (line.front + look_ahead);
+  const auto sees = [&](const Eigen::Vector2d& from)
+  {
+    const int samples = 50;
+    for (int k = 0; k <= samples; ++k)
+    {
+      if (distanceToPolygon(from + (views.look - from) * (static_cast<double>(k) / samples), footprint) <= 0.0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (const double along : { line.front, 0.0 })
+  {
+    for (const double out : { 0.0, 0.25 })
+    {
+      const Eigen::Vector2d level = line.centroid + direction * along;
+      const std::array<Eigen::Vector2d, 2> pair = { level + normal * (left + radius + clearance + out),
+                                                    level + normal * (right - radius - clearance - out) };
+      if (sees(pair[0]) && sees(pair[1]))
+      {
+        views.from.push_back(pair);
+      }
+    }
+  }
+  return views;
+}
+
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction)
 {
   PushLine line;

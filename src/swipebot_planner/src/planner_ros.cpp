@@ -78,6 +78,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_off_face_angle must be in [0, pi/2)";
   }
+  if (!(push_peek_clearance >= 0.0) || !(push_peek_max_distance > 0.0) || !(push_peek_timeout > 0.0))
+  {
+    return "push_peek_clearance must be >= 0, push_peek_max_distance and push_peek_timeout > 0";
+  }
   return "";
 }
 
@@ -139,6 +143,10 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier", n.push_outcome_frontier);
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
+  get("push_peek", n.push_peek);
+  get("push_peek_clearance", n.push_peek_clearance);
+  get("push_peek_max_distance", n.push_peek_max_distance);
+  get("push_peek_timeout", n.push_peek_timeout);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -394,6 +402,8 @@ void PlannerRos::goalCallback()
   lined_up_.clear();
   jams_.reset();
   heavy_verdicts_.reset();
+  peek_.reset();
+  peeked_.clear();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -547,12 +557,18 @@ bool PlannerRos::lookupPose(Pose2D* pose)
 PlanStatus PlannerRos::planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                                 Path* path)
 {
-  const PlanResult result = planner->plan(grid_, start, goal, [] { return !ros::ok(); });
+  return planPath(planner, grid_, start, goal, path);
+}
+
+PlanStatus PlannerRos::planPath(AStarPlanner* planner, const SearchGrid& grid, const Eigen::Vector2d& start,
+                                const Eigen::Vector2d& goal, Path* path)
+{
+  const PlanResult result = planner->plan(grid, start, goal, [] { return !ros::ok(); });
   if (result.status != PlanStatus::kSuccess)
   {
     return result.status;
   }
-  Path raw = cellsToPath(grid_, result.cells);
+  Path raw = cellsToPath(grid, result.cells);
   if (result.start_escaped)
   {
     raw.insert(raw.begin(), start);
@@ -565,8 +581,8 @@ PlanStatus PlannerRos::planPath(AStarPlanner* planner, const Eigen::Vector2d& st
   {
     raw.back() = goal;
   }
-  *path = shortcutPath(grid_, raw, config_.node.shortcut_max_segment);
-  if (!std::isfinite(pathCost(grid_, *path)))
+  *path = shortcutPath(grid, raw, config_.node.shortcut_max_segment);
+  if (!std::isfinite(pathCost(grid, *path)))
   {
     *path = raw;  // the exact start/goal points made a shortcut segment leave free space
   }
@@ -700,10 +716,116 @@ bool PlannerRos::approachPrePush(const Eigen::Vector2d& robot, const PrePush& pr
   return *status == PlanStatus::kSuccess && (path->back() - pre.run_up).norm() <= 1e-6;
 }
 
+SearchGrid PlannerRos::peekGrid() const
+{
+  SearchGridParams params = world_.params;
+  params.allow_push = false;  // every movable object blocked, as the lethal baseline sees it: a way that pushes nothing
+  // ... grown by footprint_margin: blocked with the robot's radius only, a way hugs its corners, and the pursuit cuts
+  // them (a zone's push cost keeps the planner's own ways off).
+  std::vector<MovableObject> movable = world_.movable;
+  for (MovableObject& object : movable)
+  {
+    object.footprint = grownFootprint(object.footprint, config_.grid.footprint_margin);
+  }
+  return buildSearchGrid(world_.costs, movable, world_.blocked, params, world_.heavy);
+}
+
+bool PlannerRos::peekPath(const SearchGrid& grid, const Eigen::Vector2d& robot, const Eigen::Vector2d& from, Path* path,
+                          double* length)
+{
+  approach_planner_.invalidate();  // its cached search is of grid_ (and this grid is gone after the call)
+  const PlanStatus status = planPath(&approach_planner_, grid, robot, from, path);
+  approach_planner_.invalidate();
+  if (status != PlanStatus::kSuccess || path->empty() || (path->back() - from).norm() > config_.pursuit.goal_tolerance)
+  {
+    return false;
+  }
+  *length = 0.0;
+  for (size_t k = 1; k < path->size(); ++k)
+  {
+    *length += ((*path)[k] - (*path)[k - 1]).norm();
+  }
+  return *length <= config_.node.push_peek_max_distance;
+}
+
+bool PlannerRos::startPeek(uint32_t id, const MovableObject& movable, const Eigen::Vector2d& direction,
+                           const Eigen::Vector2d& robot)
+{
+  const NodeParams& n = config_.node;
+  const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+  if (!n.push_peek || peeked_.count(id) != 0 || decision_.mode == Mode::kPushing || !world_.unseen(goal))
+  {
+    return false;
+  }
+  // From behind, the object hides what its push drives it into: the gap it jams in (random:62, 97: a light box pushed
+  // along the plan, the goal unseen, into the only gap between a heavy object and the wall), a vase (random:93). From
+  // beside its front face the camera sees along the push, and the look-ahead and the fragile check have it.
+  peeked_.insert(id);  // looked past once per goal, whether or not a place is found
+  const PeekViews views =
+      peekViews(movable.footprint, direction, config_.grid.robot_radius, n.push_peek_clearance, 1.0);
+  const SearchGrid grid = peekGrid();
+  Path best;
+  double best_length = 0.0;
+  for (size_t k = 0; k < views.from.size() && best.empty(); ++k)  // the nearest pair with a place to get to
+  {
+    for (const Eigen::Vector2d& from : views.from[k])
+    {
+      Path path;
+      double length = 0.0;
+      if (peekPath(grid, robot, from, &path, &length) && (best.empty() || length < best_length))
+      {
+        best = std::move(path);
+        best_length = length;
+      }
+    }
+  }
+  if (best.empty())
+  {
+    ROS_INFO("planner: the goal is in unseen space and no place beside object %u to look past it from", id);
+    return false;
+  }
+  peek_ = Peek{ id, best.back(), views.look, ros::Time::now() };
+  ROS_INFO("planner: the goal is in unseen space: looking past object %u from (%.2f, %.2f) before pushing it", id,
+           peek_->from.x(), peek_->from.y());
+  path_ = std::move(best);
+  return true;
+}
+
+bool PlannerRos::continuePeek(const Eigen::Vector2d& robot)
+{
+  // On until the robot has looked (the goal coming into view says nothing of the cells the push would sweep).
+  Path path;
+  if ((ros::Time::now() - peek_->since).toSec() > config_.node.push_peek_timeout)
+  {
+    endPeek("push_peek_timeout");
+  }
+  else if (double length = 0.0; !peekPath(peekGrid(), robot, peek_->from, &path, &length))
+  {
+    endPeek("no push-free way there any more");
+  }
+  else
+  {
+    path_ = std::move(path);
+    return true;
+  }
+  return false;
+}
+
+void PlannerRos::endPeek(const char* how)
+{
+  ROS_INFO("planner: looked past object %u (%s)", peek_->id, how);
+  peek_.reset();
+  force_replan_ = true;
+}
+
 void PlannerRos::alignPush(const Eigen::Vector2d& robot)
 {
   const double radius = config_.grid.robot_radius;
   const NodeParams& n = config_.node;
+  if (peek_ && continuePeek(robot))
+  {
+    return;
+  }
   const uint32_t id = nextPushTarget(grid_, path_, radius).object_id;
   const swipebot_msgs::SemanticObject* object = findObject(id);
   if (!object)
@@ -716,7 +838,7 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     Eigen::Vector2d direction;
     if (!pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction, n.push_sweep_distance,
                        config_.grid.footprint_margin, jams_.jammed(id)) ||
-        !pushOpensWay(id, robot, &direction))
+        startPeek(id, movable, direction, robot) || !pushOpensWay(id, robot, &direction))
     {
       return;
     }
@@ -1329,6 +1451,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     push_dirs_.clear();  // line up afresh after backing off
     lined_up_.clear();
+    if (peek_)
+    {
+      endPeek("backing off");
+    }
     last_failure_ = decision_.reason;
     ROS_WARN("planner: backing off: %s", last_failure_.c_str());
   }
@@ -1395,6 +1521,21 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     else
     {
       cmd.linear = -config_.supervisor.back_off_speed;
+    }
+  }
+  else if (peek_ && !decision_.stop && (robot - peek_->from).norm() <= config_.pursuit.goal_tolerance)
+  {
+    // At the place to look from: face along the push, in place (the disc sweeps nothing new), then plan afresh.
+    const Eigen::Vector2d to = peek_->look - robot;
+    const double error = std::remainder(std::atan2(to.y(), to.x()) - pose.yaw, 2.0 * M_PI);
+    if (std::abs(error) > config_.pursuit.yaw_tolerance)
+    {
+      cmd.angular = std::clamp(config_.pursuit.rotate_gain * error, -config_.pursuit.max_angular_speed,
+                               config_.pursuit.max_angular_speed);
+    }
+    else
+    {
+      endPeek("looked");
     }
   }
   else if (!decision_.stop && !path_.empty())

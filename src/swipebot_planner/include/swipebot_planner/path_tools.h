@@ -2,6 +2,7 @@
 // object zone along a path, and the look-ahead collision check.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -229,6 +230,23 @@ bool redirectSide(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& fo
 
 /** The push of footprint through its centroid along direction (unit). */
 PushLine pushLine(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction);
+
+/** Where the robot looks past an object before pushing it into what the object hides (push_peek). */
+struct PeekViews
+{
+  Eigen::Vector2d look{ 0.0, 0.0 };  // m, map frame: on the push line, look_ahead past the front face (to face)
+  std::vector<std::array<Eigen::Vector2d, 2>> from;  // robot centres, left of the push line then right, nearest first
+};
+
+/**
+ * The places beside footprint from which a robot of radius (m) sees past the object along direction (unit): from
+ * behind it the object hides what lies in front of its front face (the gap it would be driven into, a vase; random:62,
+ * 93). In pairs, left and right of the push line: level with the front face, the robot's rim clearance (m) off the
+ * side, then 0.25 m farther out, then both level with the centroid (a wall or a neighbour beside the front face); a
+ * place from which the segment to look crosses the footprint is left out.
+ */
+PeekViews peekViews(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& direction, double radius,
+                    double clearance, double look_ahead);
 
 /** Where the robot stands to push along a PushLine. */
 struct PrePush

@@ -84,6 +84,11 @@ struct NodeParams
   double push_outcome_frontier_min = 0.5;     // m of plan past the object's zone that must be seen to look ahead so
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)
+  bool push_peek = true;                // while the goal is unseen, look past an object from beside its front face
+                                        //   before its first push (peekViews): what it hides comes into view first
+  double push_peek_clearance = 0.15;    // m: the robot's rim off the object's side there
+  double push_peek_max_distance = 3.0;  // m: the longest drive there that is made (a push-free one only)
+  double push_peek_timeout = 20.0;      // s: a look not done by then is given up
   std::string validate() const;
 };
 
@@ -131,6 +136,9 @@ private:
   bool replan(const Pose2D& pose, const ros::Time& now);
   /** A* from start to goal, shortcut, from the exact start (and goal unless it escaped); status on failure. */
   PlanStatus planPath(AStarPlanner* planner, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path);
+  /** The same on another grid than grid_ (a cached search of planner must not be of grid_: invalidate it). */
+  PlanStatus planPath(AStarPlanner* planner, const SearchGrid& grid, const Eigen::Vector2d& start,
+                      const Eigen::Vector2d& goal, Path* path);
   /** The latest /costmap/objects entry with this id; nullptr when none (or id 0). */
   const swipebot_msgs::SemanticObject* findObject(uint32_t id) const;
   /** The fresh plan, or what is left of route_ from start while it is open and within plan_hysteresis of it. */
@@ -181,6 +189,26 @@ private:
    * pushes nothing else, and a verdict neither sets the object aside nor releases it.
    */
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
+  /**
+   * Before the first push of movable (id) along direction, with the goal in unseen space and the robot at robot: a
+   * drive to the nearer of the places beside its front face (peekViews) that the robot reaches within
+   * push_peek_max_distance without pushing anything, to face along the push there (push_peek). True (path_ leads
+   * there) when one starts; otherwise, or once it has been looked past, false.
+   */
+  bool startPeek(uint32_t id, const MovableObject& movable, const Eigen::Vector2d& direction,
+                 const Eigen::Vector2d& robot);
+  /** At a replan during a look past an object: path_ to its place again and true; false when the look ended
+   *  (push_peek_timeout, no push-free way there any more). */
+  bool continuePeek(const Eigen::Vector2d& robot);
+  /** The search grid with every movable object blocked (allow_push off), grown by footprint_margin: the ways that
+   *  push nothing. */
+  SearchGrid peekGrid() const;
+  /** A* on grid (peekGrid) to a place to look from (its length in *length), no longer than push_peek_max_distance,
+   *  ending within the goal tolerance of it. */
+  bool peekPath(const SearchGrid& grid, const Eigen::Vector2d& robot, const Eigen::Vector2d& from, Path* path,
+                double* length);
+  /** The look past peek_'s object is over (how says why, for the log): it is pushed as decided from now on. */
+  void endPeek(const char* how);
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
    *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
@@ -231,6 +259,15 @@ private:
   JamMemory jams_;                                  // stalled pushes of objects that had moved: push another way
   std::set<uint32_t> lined_up_;                     // objects the robot is lined up behind (hysteresis)
   uint32_t lining_up_ = 0;                          // the object whose pre-push pose path_ leads to (alignPush)
+  struct Peek
+  {
+    uint32_t id = 0;       // the object looked past
+    Eigen::Vector2d from;  // robot centre there (the end of the push-free path to it)
+    Eigen::Vector2d look;  // what the robot turns to face there
+    ros::Time since;
+  };
+  std::optional<Peek> peek_;   // a look past an object before its first push (push_peek)
+  std::set<uint32_t> peeked_;  // looked past this goal (or no place to look from): pushed as decided
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
   RotateRecovery rotate_recovery_;  // a turn in place to look round before a goal aborts for want of a path

@@ -8,8 +8,11 @@ planner reports the box too heavy, the test does what the costmap does: the box 
 withdraws the verdict (STATE_MOVABLE), the box is movable again.
 
 Private parameter ~scenario: "detour" (the box leaves a detour above it: reported once, avoided, goal
-reached) or "wall_to_wall" (no detour: the verdict leaves no path, is withdrawn once and the box pushed
-again, found too heavy again, and the goal aborts "no path" with the robot stopped).
+reached), "wall_to_wall" (no detour: the verdict leaves no path, is withdrawn once and the box pushed
+again, found too heavy again, and the goal aborts "no path" with the robot stopped), "goal_in_box", or
+"unseen" (the detour's box with everything past its front face unknown, the goal in it: before pushing
+the box the planner drives to the place beside its front face to look past it, push_peek, and from
+there takes the way round, never pushing it).
 """
 
 import math
@@ -29,7 +32,13 @@ from swipebot_msgs.msg import NavigationState, ObjectFeedback, SemanticObject, S
 
 RES = 0.05
 W, H = 120, 60  # 6 m x 3 m
-BOXES = {"detour": (2.5, 0.2, 3.0, 1.9), "wall_to_wall": (2.5, 0.2, 3.0, 2.8), "goal_in_box": (2.5, 0.2, 3.0, 2.8)}
+BOXES = {
+    "detour": (2.5, 0.2, 3.0, 1.9),
+    "wall_to_wall": (2.5, 0.2, 3.0, 2.8),
+    "goal_in_box": (2.5, 0.2, 3.0, 2.8),
+    "unseen": (2.5, 0.2, 3.0, 1.9),
+}
+UNSEEN_FROM = {"unseen": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown cells (-1)
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
 GOALS = {"goal_in_box": (2.9, 1.0)}  # in the box's far half: lethal once the box is found too heavy
 GOAL = (5.0, 1.0)
@@ -43,7 +52,7 @@ def box_distance(x, y):
     return math.hypot(dx, dy)
 
 
-def make_grid(box_lethal):
+def make_grid(box_lethal, unseen_from=None):
     grid = OccupancyGrid()
     grid.header.frame_id = "map"
     grid.info.resolution = RES
@@ -57,7 +66,9 @@ def make_grid(box_lethal):
             wall = min(y, 3.0 - y, x, 6.0 - x) - 0.2  # distance to the wall band
             d = box_distance(x, y)
             obstacle = min(wall, d) if box_lethal else wall
-            if obstacle <= 0.0:
+            if unseen_from is not None and x > unseen_from and wall > 0.0:
+                v = -1
+            elif obstacle <= 0.0:
                 v = 100
             elif obstacle < ROBOT_RADIUS:
                 v = 99
@@ -87,7 +98,8 @@ class TestPushSupervision(unittest.TestCase):
         cls.modes = []
         cls.heavy = False
         cls.max_y = 0.0
-        cls.grid = make_grid(False)
+        cls.path = []  # the robot's positions, every 0.1 m
+        cls.grid = make_grid(False, UNSEEN_FROM.get(cls.scenario))
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -143,6 +155,8 @@ class TestPushSupervision(unittest.TestCase):
                 cls.x, cls.y = nx, ny
             cls.yaw = nyaw
             cls.max_y = max(cls.max_y, cls.y)
+            if not cls.path or math.hypot(cls.x - cls.path[-1][0], cls.y - cls.path[-1][1]) >= 0.1:
+                cls.path.append((cls.x, cls.y))
             now = rospy.Time.now()
             t = TransformStamped()
             t.header.stamp = now
@@ -177,7 +191,7 @@ class TestPushSupervision(unittest.TestCase):
             cls.feedback.append(msg)
             if msg.object_id == 7 and msg.state in (SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE):
                 cls.heavy = msg.state == SemanticObject.STATE_TOO_HEAVY  # the costmap's answer: lethal, or not
-                cls.grid = make_grid(cls.heavy)
+                cls.grid = make_grid(cls.heavy, UNSEEN_FROM.get(cls.scenario))
 
     @classmethod
     def on_state(cls, msg):
@@ -198,6 +212,24 @@ class TestPushSupervision(unittest.TestCase):
             where = "robot at (%.2f, %.2f, %.2f), modes %s, feedback %s" % (self.x, self.y, self.yaw, modes, feedback)
         self.assertTrue(finished, "goal did not finish: " + where)
         return feedback, modes, max_y
+
+    def test_an_unseen_goal_is_looked_for_beside_the_box_before_it_is_pushed(self):
+        if self.scenario != "unseen":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, _ = self.send_goal()
+        with self.lock:
+            path = list(self.path)
+        self.assertEqual(
+            self.client.get_state(), GoalStatus.SUCCEEDED, "%s / modes %s" % (self.client.get_goal_status_text(), modes)
+        )
+        # The place to look from: level with the front face (x 3.0), the rim push_peek_clearance (0.15 m) above the
+        # box's side (y 1.9). The straight way round the box runs along the detour's middle, below it.
+        look_from = (BOX[2], BOX[3] + ROBOT_RADIUS + 0.15)
+        nearest = min(math.hypot(x - look_from[0], y - look_from[1]) for x, y in path)
+        where = "modes %s, robot at %s" % (modes, " ".join("(%.2f, %.2f)" % p for p in path))
+        self.assertLess(nearest, 0.2, "never at (%.2f, %.2f) to look past the box: %s" % (look_from + (where,)))
+        self.assertEqual(feedback, [], "the box was pushed: " + where)
+        self.assertNotIn("pushing", modes)
 
     def test_heavy_box_is_reported_and_avoided(self):
         if self.scenario != "detour":

@@ -944,3 +944,46 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST(PathTools, PeekViewsStandBesideTheObjectAndSeePastWhatItHidesFromBehind)
+{
+  // A 0.6 x 0.4 m box turned 20 degrees, pushed along +x: from behind it (the pre-push side) the object hides the push
+  // line ahead of it; from the places beside it the line of sight to the look point passes it.
+  const double a = 20.0 * M_PI / 180.0;
+  const Eigen::Vector2d c(2.0, 1.0), u(std::cos(a), std::sin(a)), v(-std::sin(a), std::cos(a));
+  const std::vector<Eigen::Vector2d> box = { c + 0.3 * u + 0.2 * v, c - 0.3 * u + 0.2 * v, c - 0.3 * u - 0.2 * v,
+                                             c + 0.3 * u - 0.2 * v };
+  const Eigen::Vector2d d(1.0, 0.0);
+  const double radius = 0.25, clearance = 0.15;
+  const PeekViews views = peekViews(box, d, radius, clearance, 1.0);
+  const PushLine line = pushLine(box, d);
+  EXPECT_NEAR(views.look.x(), line.centroid.x() + line.front + 1.0, 1e-9);
+  EXPECT_NEAR(views.look.y(), line.centroid.y(), 1e-9);
+  const auto hidden = [&](const Eigen::Vector2d& from)
+  {
+    for (int k = 0; k <= 100; ++k)
+    {
+      if (distanceToPolygon(from + (views.look - from) * (k / 100.0), box) < 1e-6)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  ASSERT_EQ(views.from.size(), 4u) << "front and centroid level, near and 0.25 m out, all see past it";
+  EXPECT_NEAR(views.from[0][0].x(), line.centroid.x() + line.front, 1e-9) << "level with the front face first";
+  EXPECT_NEAR(views.from[2][0].x(), line.centroid.x(), 1e-9) << "then level with the centroid";
+  for (size_t k = 0; k < views.from.size(); ++k)
+  {
+    EXPECT_GT(views.from[k][0].y(), line.centroid.y()) << "left of the push line first";
+    EXPECT_LT(views.from[k][1].y(), line.centroid.y());
+    for (const Eigen::Vector2d& from : views.from[k])
+    {
+      const double gap = distanceToPolygon(from, box) - radius;
+      EXPECT_GE(gap, clearance + (k % 2 == 1 ? 0.25 : 0.0) - 1e-9) << "the rim clearance off the side";
+      EXPECT_FALSE(hidden(from));
+    }
+  }
+  EXPECT_NEAR(distanceToPolygon(views.from[0][0], box) - radius, clearance, 0.1);
+  EXPECT_TRUE(hidden(line.centroid - d * (line.back + radius + 0.5))) << "control: the view from the run-up";
+}
