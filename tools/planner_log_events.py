@@ -7,7 +7,8 @@ The events are the planner's decisions that explain most random-suite failures: 
 unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
 too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
 line-ups with nowhere to go, back-offs while approaching (and stalls short of the object) and the ways in given
-up (after the oscillation window, or after push_max_line_ups back-offs). The last line counts, per event, the runs
+up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object before its
+first push (push_peek: started, no place to look from, done, given up). The last line counts, per event, the runs
 with it and (in brackets) how many of those failed.
 """
 
@@ -37,6 +38,10 @@ EVENTS = {
     "stall_short": " m short of object ",
     "no_way_in_window": "cannot be lined up behind (",
     "no_way_in_count": "cannot be lined up behind after",
+    "peek": "before pushing it",
+    "peek_no_place": "no place beside object",
+    "peek_looked": "(looked)",
+    "peek_given_up": "(push_peek_timeout)",
 }
 
 
