@@ -811,6 +811,12 @@ bool PlannerRos::continuePeek(const Eigen::Vector2d& robot)
   return false;
 }
 
+double PlannerRos::turnInPlace(double error) const
+{
+  const PurePursuitParams& p = config_.pursuit;
+  return std::clamp(p.rotate_gain * error, -p.max_angular_speed, p.max_angular_speed);
+}
+
 void PlannerRos::endPeek(const char* how)
 {
   ROS_INFO("planner: looked past object %u (%s)", peek_->id, how);
@@ -1509,8 +1515,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
           backOffTurn(grid_, robot, heading, fragile, check, config_.node.back_off_turn_max, kBackOffTurnStep, &turn))
       {
         // The disc sweeps nothing new as it turns (random:55 and 117: wedged with a wall beside the rear).
-        cmd.angular = std::clamp(config_.pursuit.rotate_gain * turn, -config_.pursuit.max_angular_speed,
-                                 config_.pursuit.max_angular_speed);  // as the pursuit turns on the spot
+        cmd.angular = turnInPlace(turn);
         ROS_WARN_THROTTLE(1.0, "planner: %s: turning %.0f degrees in place to back off", refusal, turn * 180.0 / M_PI);
       }
       else
@@ -1530,8 +1535,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     const double error = std::remainder(std::atan2(to.y(), to.x()) - pose.yaw, 2.0 * M_PI);
     if (std::abs(error) > config_.pursuit.yaw_tolerance)
     {
-      cmd.angular = std::clamp(config_.pursuit.rotate_gain * error, -config_.pursuit.max_angular_speed,
-                               config_.pursuit.max_angular_speed);
+      cmd.angular = turnInPlace(error);
     }
     else
     {

@@ -209,6 +209,8 @@ private:
                 double* length);
   /** The look past peek_'s object is over (how says why, for the log): it is pushed as decided from now on. */
   void endPeek(const char* how);
+  /** The angular speed that turns the robot on the spot by error (rad), as the pursuit turns on the spot. */
+  double turnInPlace(double error) const;
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
    *  goal puts it in its lethal zone): withdraw the latest too-heavy verdict with retries left
    *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
