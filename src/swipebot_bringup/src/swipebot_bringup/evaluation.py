@@ -23,6 +23,7 @@ import numpy as np
 PUSH_THRESHOLD_M = 0.05
 """An object whose centroid moved further than this counts as pushed."""
 FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
+ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
 MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
 
 
@@ -68,6 +69,8 @@ class RunRecord:
     motion_after_end_m: float | None = None  # motion in [1 s, 2 s] (sim) after the verdict
     solvable: bool | None = None  # a way exists pushing only objects the drive can move (ground truth)
     clearance_m: float | None = None  # that way's clearance beyond the robot radius (0.05 m steps), None: no way
+    # push_search found a witness: at most two straight pushes, of one object each, open a way (ground truth)
+    push_solvable: bool | None = None
     # A failed run only: a way from where the robot stopped to the goal, pushing nothing, with MIN_CLEARANCE_M
     # to spare, in the true final world (True: the stack gave up on a passable world; False: it was blocked).
     way_open_at_end: bool | None = None
@@ -236,6 +239,7 @@ class RunMetrics:
     solvable_at_end: bool | None = None
     true_objects: int = 0
     tracked_objects: int | None = None
+    push_solvable: bool | None = None
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -269,6 +273,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         solvable_at_end=record.solvable_at_end,
         true_objects=len(record.objects_start),
         tracked_objects=record.tracked_objects,
+        push_solvable=record.push_solvable,
     )
 
 
@@ -282,6 +287,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
     for (scenario, perception, baseline), items in sorted(groups.items()):
         ok = [r for r in items if r.success]
         roomy = [r for r in items if r.solvable and r.clearance_m is not None and r.clearance_m >= MIN_CLEARANCE_M]
+        pushable = [r for r in items if r.push_solvable]
         times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
         counted = [r for r in items if r.tracked_objects is not None and r.true_objects > 0]
         out.append(
@@ -296,6 +302,10 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                     sum(1 for r in items if r.solvable and r.success) / sum(1 for r in items if r.solvable)
                     if any(r.solvable for r in items)
                     else None
+                ),
+                "push_solvable_runs": len(pushable),
+                "success_rate_push_solvable": (
+                    sum(1 for r in pushable if r.success) / len(pushable) if pushable else None
                 ),
                 "roomy_runs": len(roomy),
                 "success_rate_roomy": sum(1 for r in roomy if r.success) / len(roomy) if roomy else None,
@@ -323,18 +333,19 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
-        " | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts | fragile moved | mean INS"
+        " | success (push-solvable) | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts"
+        " | fragile moved | mean INS"
         " | failed, way open | failed solvable: still solvable / made unsolvable | object ids per object |"
         % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 16]
+    lines = [head, "|" + "---|" * 17]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -347,6 +358,9 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 "—"
                 if s.get("success_rate_roomy") is None
                 else "%.0f %% of %d" % (100 * s["success_rate_roomy"], s["roomy_runs"]),
+                "—"
+                if s.get("success_rate_push_solvable") is None
+                else "%.0f %% of %d" % (100 * s["success_rate_push_solvable"], s["push_solvable_runs"]),
                 fmt(s["mean_time_to_goal_s"]),
                 fmt(s["mean_path_length_m"], "%.2f"),
                 s["mean_objects_pushed"],

@@ -36,7 +36,7 @@ NODES = [
 ]
 MAX_RESTARTS = 2
 ROBOT_MASS_KG = 20.0
-ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
+ROBOT_PUSH_FORCE_N = ev.ROBOT_PUSH_FORCE_N
 SETTLE_TIME_S = 2.0  # sim seconds between the first labelled cloud and the goal
 STOP_SETTLE_S = 1.0  # sim seconds after the verdict by which the robot must be at rest
 STOP_CHECK_S = 1.0  # sim seconds it is then watched (it must not move)
@@ -294,25 +294,12 @@ def shortest_path(
     without passing closer. ``footprints`` (object name -> polygon) puts objects where they are at
     the end of a run instead of where the scenario starts them, ``start`` the robot.
     """
-    import numpy as np
+    from swipebot_bringup.push_search import Grid
 
     x0, x1, y0, y1 = scenario.extent(margin=1.0)
-    w, h = int(math.ceil((x1 - x0) / resolution)), int(math.ceil((y1 - y0) / resolution))
-    blocked = np.zeros((h, w), dtype=bool)
-    xs = x0 + (np.arange(w) + 0.5) * resolution
-    ys = y0 + (np.arange(h) + 0.5) * resolution
-    gx, gy = np.meshgrid(xs, ys)
-
-    def fill_polygon(poly):
-        inside = np.zeros_like(blocked)
-        n = len(poly)
-        for i in range(n):
-            (xa, ya), (xb, yb) = poly[i], poly[(i + 1) % n]
-            cond = (ya > gy) != (yb > gy)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                xint = xa + (gy - ya) * (xb - xa) / (yb - ya)
-            inside ^= cond & (gx < xint)
-        return inside
+    grid = Grid((x0, x1, y0, y1), resolution)
+    blocked = grid.empty()
+    fill_polygon = grid.fill_polygon
 
     def footprint(obj):
         return footprints[obj.name] if footprints and obj.name in footprints else obj.footprint()
@@ -592,11 +579,18 @@ class Bringup:
         return record
 
     def _reference_paths(self, classes) -> tuple:
-        """(L* in metres or None, solvable by pushing, the clearance of that way in metres or None):
-        ground-truth geometry, computed once per run."""
+        """(L* in metres or None, solvable by pushing, the clearance of that way in metres or None, solvable by
+        at most two straight pushes): ground-truth geometry, computed once per run."""
         if self._reference is None:
+            from swipebot_bringup.push_search import search_pushes
+
             clearance = solvable_clearance(self.scenario, classes)
-            self._reference = (shortest_path(self.scenario, classes), clearance is not None, clearance)
+            self._reference = (
+                shortest_path(self.scenario, classes),
+                clearance is not None,
+                clearance,
+                search_pushes(self.scenario, classes).solved,
+            )
         return self._reference
 
     def _record(self, recorder, success, reason, time_to_goal, wall_start, classes) -> ev.RunRecord:
@@ -618,6 +612,7 @@ class Bringup:
                 shortest_path_m=self._reference_paths(classes)[0],
                 solvable=self._reference_paths(classes)[1],
                 clearance_m=self._reference_paths(classes)[2],
+                push_solvable=self._reference_paths(classes)[3],
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
                 tracked_objects=len(recorder.tracked_ids),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -10,30 +11,66 @@ from matplotlib.patches import Polygon  # noqa: E402
 
 from swipebot_bringup import evaluation as ev  # noqa: E402
 
+OBJECT_COLOURS = {"box": "#c08a3e", "trash_can": "#3c9c3c", "food_trolley": "#4682dc", "glass_vase": "#dc3cdc"}
 
-def plot_bounds(record: ev.RunRecord, scenario, margin: float = 0.4) -> tuple[float, float, float, float]:
+
+def plot_bounds(record: ev.RunRecord | None, scenario, margin: float = 0.4) -> tuple[float, float, float, float]:
     """(x_min, x_max, y_min, y_max) of what the picture shows: the walls' corners, the objects at start and
-    end, the trajectory, start and goal, plus margin (m). Tighter than the scenario's floor extent, which
-    pads each wall by its length in every direction."""
+    (with a record) end, the trajectory, start and goal, plus margin (m). Tighter than the scenario's floor
+    extent, which pads each wall by its length in every direction."""
     points = [(scenario.robot_start.x, scenario.robot_start.y), (scenario.goal.x, scenario.goal.y)]
     for wall in scenario.all_walls():
         points += ev.wall_polygon(wall)
     for spec in scenario.objects:
         points += list(spec.footprint())
-    for end in record.objects_end.values():
-        points += list(end.footprint or [])
-    points += [(p[1], p[2]) for p in record.trajectory]
+    if record is not None:
+        for end in record.objects_end.values():
+            points += list(end.footprint or [])
+        points += [(p[1], p[2]) for p in record.trajectory]
     xs, ys = [p[0] for p in points], [p[1] for p in points]
     return min(xs) - margin, max(xs) + margin, min(ys) - margin, max(ys) + margin
+
+
+def _figure(bounds: tuple[float, float, float, float]):
+    x0, x1, y0, y1 = bounds
+    height = min(8.0, max(3.0, 10.0 * (y1 - y0) / max(x1 - x0, 1e-6) + 1.2))  # inches: title, axis labels
+    return plt.subplots(figsize=(10, height), dpi=110)
+
+
+def _finish(fig, ax, scenario, bounds: tuple[float, float, float, float], title: str, path: str) -> None:
+    """Start, goal, title, frame and legend; writes the PNG."""
+    ax.plot(scenario.robot_start.x, scenario.robot_start.y, "o", color="#2ca02c", ms=8, label="start")
+    ax.plot(scenario.goal.x, scenario.goal.y, "*", color="#ff7f0e", ms=14, label="goal")
+    ax.set_title(title, fontsize=8)
+    ax.set_xlim(bounds[0], bounds[1])
+    ax.set_ylim(bounds[2], bounds[3])
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x [m] (map)")
+    ax.set_ylabel("y [m]")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)  # outside: the corridor fills the axes
+    fig.tight_layout()
+    fig.savefig(path, bbox_inches="tight")  # equal aspect leaves bands above and below otherwise
+    plt.close(fig)
+
+
+def _walls(ax, scenario) -> None:
+    for wall in scenario.all_walls():
+        ax.add_patch(Polygon(ev.wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
+
+
+def _label(ax, spec) -> None:
+    ax.annotate(
+        "%s (%.0f kg)" % (spec.name, spec.mass), (spec.pose.x, spec.pose.y), fontsize=6, ha="center", va="center",
+        bbox={"fc": "white", "alpha": 0.7, "lw": 0, "pad": 0.5},
+    )  # fmt: skip
 
 
 def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = None) -> None:
     """Writes a PNG: costmap (grey: free white … lethal black, unknown light blue), walls,
     objects at start (dashed) and end (solid, pushed ones filled), the trajectory, start and goal,
     framed to what it shows (plot_bounds)."""
-    x0, x1, y0, y1 = plot_bounds(record, scenario)
-    height = min(8.0, max(3.0, 10.0 * (y1 - y0) / max(x1 - x0, 1e-6) + 1.2))  # inches: title, axis labels
-    fig, ax = plt.subplots(figsize=(10, height), dpi=110)
+    bounds = plot_bounds(record, scenario)
+    fig, ax = _figure(bounds)
     if costmap is not None:
         data = costmap["data"].astype(float)
         res = float(costmap["resolution"])
@@ -44,49 +81,54 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
         cmap = plt.get_cmap("Greys").copy()
         cmap.set_bad("#dde8f0")
         ax.imshow(shown, origin="lower", extent=(ox, ox + w * res, oy, oy + h * res), cmap=cmap, vmin=0, vmax=100)
-    for wall in scenario.all_walls():
-        ax.add_patch(Polygon(ev.wall_polygon(wall), closed=True, fc="#555555", ec="none", alpha=0.6))
+    _walls(ax, scenario)
     pushed = set(ev.pushed_objects(record.objects_start, record.objects_end))
-    colours = {"box": "#c08a3e", "trash_can": "#3c9c3c", "food_trolley": "#4682dc", "glass_vase": "#dc3cdc"}
     for spec in scenario.objects:
-        col = colours.get(spec.kind, "#333333")
+        col = OBJECT_COLOURS.get(spec.kind, "#333333")
         ax.add_patch(Polygon(spec.footprint(), closed=True, fill=False, ec=col, ls="--", lw=1.2))
         end = record.objects_end.get(spec.name)
         if end is not None and end.footprint:
             ax.add_patch(
                 Polygon(end.footprint, closed=True, fill=spec.name in pushed, fc=col, ec=col, alpha=0.7, lw=1.5)
             )
-        label = "%s (%.0f kg)" % (spec.name, spec.mass)
-        ax.annotate(
-            label, (spec.pose.x, spec.pose.y), fontsize=6, ha="center", va="center",
-            bbox={"fc": "white", "alpha": 0.7, "lw": 0, "pad": 0.5},
-        )  # fmt: skip
+        _label(ax, spec)
     if record.trajectory:
         xs = [p[1] for p in record.trajectory]
         ys = [p[2] for p in record.trajectory]
         ax.plot(xs, ys, "-", color="#d62728", lw=1.8, label="robot (ground truth)")
-    ax.plot(scenario.robot_start.x, scenario.robot_start.y, "o", color="#2ca02c", ms=8, label="start")
-    ax.plot(scenario.goal.x, scenario.goal.y, "*", color="#ff7f0e", ms=14, label="goal")
     m = ev.metrics(record)
-    ax.set_title(
-        "%s — %s%s: %s, path %.1f m, pushed [%s], INS %.2f"
-        % (
-            record.scenario,
-            record.perception,
-            " (lethal baseline)" if record.baseline == "lethal" else "",
-            "success" if record.success else "FAILED (%s)" % record.reason[:60],
-            m.path_length_m,
-            m.pushed,
-            m.ins,
-        ),
-        fontsize=8,
+    title = "%s — %s%s: %s, path %.1f m, pushed [%s], INS %.2f" % (
+        record.scenario,
+        record.perception,
+        " (lethal baseline)" if record.baseline == "lethal" else "",
+        "success" if record.success else "FAILED (%s)" % record.reason[:60],
+        m.path_length_m,
+        m.pushed,
+        m.ins,
     )
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
-    ax.set_aspect("equal", adjustable="box")
-    ax.set_xlabel("x [m] (map)")
-    ax.set_ylabel("y [m]")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)  # outside: the corridor fills the axes
-    fig.tight_layout()
-    fig.savefig(path, bbox_inches="tight")  # equal aspect leaves bands above and below otherwise
-    plt.close(fig)
+    _finish(fig, ax, scenario, bounds, title, path)
+
+
+def plot_push_solution(scenario, result, path: str, title: str) -> None:
+    """Writes a PNG of a push search's answer (``push_search.search_pushes``): the walls, every object where
+    the scenario starts it (dashed), the pushed ones where the witness pushes leave them (filled, an arrow
+    from start to end), the cells the robot's centre then reaches (green), start and goal."""
+    bounds = plot_bounds(None, scenario)
+    fig, ax = _figure(bounds)
+    if result.region is not None and result.extent is not None:
+        shown = np.where(result.region, 1.0, np.nan)
+        ax.imshow(shown, origin="lower", extent=result.extent, cmap="Greens", vmin=0, vmax=3, interpolation="nearest")
+    _walls(ax, scenario)
+    for spec in scenario.objects:
+        col = OBJECT_COLOURS.get(spec.kind, "#333333")
+        ax.add_patch(Polygon(spec.footprint(), closed=True, fill=False, ec=col, ls="--", lw=1.2))
+        if spec.name in result.moved:
+            dx, dy = result.moved[spec.name]
+            end = [(x + dx, y + dy) for x, y in spec.footprint()]
+            ax.add_patch(Polygon(end, closed=True, fc=col, ec=col, alpha=0.7))
+            ax.annotate(
+                "", (spec.pose.x + dx, spec.pose.y + dy), (spec.pose.x, spec.pose.y),
+                arrowprops={"arrowstyle": "->", "color": "#d62728", "lw": 1.5},
+            )  # fmt: skip
+        _label(ax, spec)
+    _finish(fig, ax, scenario, bounds, title, path)

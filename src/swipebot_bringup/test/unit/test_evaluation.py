@@ -106,6 +106,17 @@ def test_summary_and_table():
     s = ev.summarize(tight)[0]
     assert (s["success_rate_solvable"], s["roomy_runs"], s["success_rate_roomy"]) == (0.5, 1, 1.0)
     assert "| 50 % of 2 | 100 % of 1 |" in ev.markdown_table([s])
+    # The push search's solvable: the runs whose corridor has a witness (push_solvable True) only.
+    witnessed = [
+        ev.metrics(record(solvable=True, push_solvable=True)),
+        ev.metrics(record(seed=1, success=False, solvable=True, push_solvable=True)),
+        ev.metrics(record(seed=2, success=False, solvable=True, push_solvable=False)),
+        ev.metrics(record(seed=3, solvable=True)),
+    ]
+    s = ev.summarize(witnessed)[0]
+    assert (s["success_rate_solvable"], s["push_solvable_runs"], s["success_rate_push_solvable"]) == (0.5, 2, 0.5)
+    assert "| 50 % of 4 | — | 50 % of 2 |" in ev.markdown_table([s])
+    assert ev.RunRecord.from_dict(record(push_solvable=True).to_dict()).push_solvable is True
     # Failures with a way open at the end (the stack gave up on a passable world) are counted apart.
     failed = [
         ev.metrics(record(success=False, way_open_at_end=True)),
