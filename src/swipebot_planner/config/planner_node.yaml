@@ -86,6 +86,10 @@ push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, 
                                 #   along the plan's crossing of the object, then from its centroid towards the goal,
                                 #   each if more than this from every face tried (random:54: a box 32 degrees askew in
                                 #   a wall's corner leaves it only along the corridor) (0 = off)
+push_outcome_other_faces: true  # then pushes onto the faces not looked at yet, each whose pre-push pose is free: a short
+                                #   push sideways, towards a wall, that opens the gap beside the object (random:62: a
+                                #   box pushed 0.3 m towards the wall, push_solvable's witness; the faces tried before
+                                #   all drove it on into the gap ahead)
 push_peek: true                 # while the goal is unseen, before the first push of an object drive to a place beside
                                 #   its front face (push-free) and face along the push: what the object hides from
                                 #   behind it (the gap it would be driven into, a vase) comes into view first

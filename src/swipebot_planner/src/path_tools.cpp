@@ -565,19 +565,9 @@ bool crossingDirection(const SearchGrid& grid, const Path& path, uint32_t object
   return true;
 }
 
-bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
-                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
-                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
+std::vector<Eigen::Vector2d> rectangleFaces(const std::vector<Eigen::Vector2d>& footprint)
 {
-  const auto excluded = [&jammed](const Eigen::Vector2d& v) { return nearJammed(v, jammed); };
-  Eigen::Vector2d crossing;
-  if (!crossingDirection(grid, path, object_id, &crossing))
-  {
-    return false;
-  }
-  // Faces from the footprint's minimum-area bounding rectangle (rotating calipers over its edges): robust
-  // to hulls of many short edges, as perception delivers them.
-  Eigen::Vector2d d = crossing;
+  // Rotating calipers over the edges: robust to hulls of many short edges, as perception delivers them.
   double best_area = std::numeric_limits<double>::infinity();
   Eigen::Vector2d axis(1.0, 0.0);
   for (size_t i = 0, j = footprint.size() - 1; footprint.size() >= 3 && i < footprint.size(); j = i++)
@@ -602,12 +592,31 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
       axis = u;
     }
   }
-  if (std::isfinite(best_area))
+  if (!std::isfinite(best_area))
+  {
+    return {};
+  }
+  const Eigen::Vector2d normal(-axis.y(), axis.x());
+  return { axis, -axis, normal, -normal };
+}
+
+bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
+                   const std::vector<Eigen::Vector2d>& footprint, double snap_angle, Eigen::Vector2d* direction,
+                   double sweep_distance, double margin, const std::vector<Eigen::Vector2d>& jammed)
+{
+  const auto excluded = [&jammed](const Eigen::Vector2d& v) { return nearJammed(v, jammed); };
+  Eigen::Vector2d crossing;
+  if (!crossingDirection(grid, path, object_id, &crossing))
+  {
+    return false;
+  }
+  Eigen::Vector2d d = crossing;
+  const std::vector<Eigen::Vector2d> rectangle = rectangleFaces(footprint);
+  if (!rectangle.empty())
   {
     const Eigen::Vector2d& along = crossing;
-    const Eigen::Vector2d normal(-axis.y(), axis.x());
     std::vector<std::pair<double, Eigen::Vector2d>> faces;
-    for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
+    for (const Eigen::Vector2d& face : rectangle)
     {
       if (face.dot(along) > std::cos(snap_angle) && !excluded(face))
       {
@@ -631,7 +640,7 @@ bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,
       // face within 90 degrees that does, else the best-aligned one not jammed.
       Eigen::Vector2d best = faces.empty() ? d : faces.front().second;
       double best_clear = -kInf, best_any = -kInf;
-      for (const Eigen::Vector2d& face : { axis, Eigen::Vector2d(-axis), normal, Eigen::Vector2d(-normal) })
+      for (const Eigen::Vector2d& face : rectangle)
       {
         const double dot = face.dot(along);
         if (dot <= 0.0 || excluded(face))

@@ -143,6 +143,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier", n.push_outcome_frontier);
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
+  get("push_outcome_other_faces", n.push_outcome_other_faces);
   get("push_peek", n.push_peek);
   get("push_peek_clearance", n.push_peek_clearance);
   get("push_peek_max_distance", n.push_peek_max_distance);
@@ -965,11 +966,12 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   params.alone = unseen_goal;
   const std::vector<Eigen::Vector2d>& footprint = world_.find(id)->footprint;
   const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
-  std::vector<Eigen::Vector2d> excluded = jammed, faces;
+  std::vector<Eigen::Vector2d> excluded = jammed, faces, looked;
   std::string tried;
   // Whether a push along candidate opens a way; if so it is the push (the first way looked at is avoided).
   const auto opens = [&](const Eigen::Vector2d& candidate, const char* how)
   {
+    looked.push_back(candidate);
     const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, params);
     if (outcome.clears())
     {
@@ -1015,7 +1017,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     candidate = next;
   }
   // Then off its faces: along the plan's crossing, towards the goal (random:54).
-  Eigen::Vector2d crossing;
+  Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
   const swipebot_msgs::SemanticObject* object = findObject(id);
   if (object && crossingDirection(grid_, path_, id, &crossing))
   {
@@ -1024,6 +1026,26 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
                            n.push_outcome_off_face_angle))
     {
       if (!nearJammed(off, jammed) && opens(off, " off its faces"))
+      {
+        return true;
+      }
+    }
+  }
+  // Then the faces not looked at: the loop above stops at the first face that does not push clear of obstacles for
+  // push_sweep_distance, but a short push sideways, up to a wall, can open the gap beside the object (random:62).
+  // Not one back towards where the plan comes from (a pre-push pose on the far side, rarely reachable).
+  if (object && n.push_outcome_other_faces && crossing.norm() > 0.5)
+  {
+    const MovableObject movable = fromMsg(*object);
+    for (const Eigen::Vector2d& face : rectangleFaces(footprint))
+    {
+      // A face nearer than push_outcome_off_face_angle to a push looked at was looked at (the first push looked at
+      // is the plan's crossing, often 40 degrees off every face).
+      const bool seen = std::any_of(looked.begin(), looked.end(),
+                                    [&](const Eigen::Vector2d& l)
+                                    { return face.dot(l) > std::cos(std::max(n.push_outcome_off_face_angle, 0.05)); });
+      if (face.dot(crossing) > -0.1 && !seen && !nearJammed(face, jammed) && prePushFor(movable, face).free &&
+          opens(face, " onto another face"))
       {
         return true;
       }

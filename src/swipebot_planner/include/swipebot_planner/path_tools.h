@@ -86,6 +86,10 @@ struct PushLine
  *  false when it does not cross it (or by less than a cell). */
 bool crossingDirection(const SearchGrid& grid, const Path& path, uint32_t object_id, Eigen::Vector2d* direction);
 
+/** The four face normals (unit, map frame) of the footprint's minimum-area bounding rectangle; empty for fewer than
+ *  three points. */
+std::vector<Eigen::Vector2d> rectangleFaces(const std::vector<Eigen::Vector2d>& footprint);
+
 /**
  * The direction in which the path crosses object_id's zone (crossingDirection), snapped to the nearest face normal of
  * the footprint's minimum-area bounding rectangle when within snap_angle (rad): pushing square onto a face keeps a box

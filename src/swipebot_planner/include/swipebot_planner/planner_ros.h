@@ -84,11 +84,13 @@ struct NodeParams
   double push_outcome_frontier_min = 0.5;     // m of plan past the object's zone that must be seen to look ahead so
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)
-  bool push_peek = true;                // while the goal is unseen, look past an object from beside its front face
-                                        //   before its first push (peekViews): what it hides comes into view first
-  double push_peek_clearance = 0.15;    // m: the robot's rim off the object's side there
-  double push_peek_max_distance = 3.0;  // m: the longest drive there that is made (a push-free one only)
-  double push_peek_timeout = 20.0;      // s: a look not done by then is given up
+  bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
+                                         //   whose pre-push pose is free
+  bool push_peek = true;                 // while the goal is unseen, look past an object from beside its front face
+                                         //   before its first push (peekViews): what it hides comes into view first
+  double push_peek_clearance = 0.15;     // m: the robot's rim off the object's side there
+  double push_peek_max_distance = 3.0;   // m: the longest drive there that is made (a push-free one only)
+  double push_peek_timeout = 20.0;       // s: a look not done by then is given up
   std::string validate() const;
 };
 

@@ -475,6 +475,31 @@ TEST(SearchGrid, ZoneCellsTouchingAnotherObstacleStayBlocked)
   EXPECT_EQ(grid.factorAt(below), 1.0f);
 }
 
+TEST(PathTools, RectangleFacesAreTheNormalsOfAManyEdgedHullsBoundingRectangle)
+{
+  // A 0.6 m x 0.4 m box turned 0.3 rad, its hull as perception gives it: each side cut into five short edges.
+  const double yaw = 0.3;
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
+  const Eigen::Vector2d corners[4] = { 0.3 * u + 0.2 * v, -0.3 * u + 0.2 * v, -0.3 * u - 0.2 * v, 0.3 * u - 0.2 * v };
+  std::vector<Eigen::Vector2d> hull;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      hull.push_back(Eigen::Vector2d(2.0, 1.0) + corners[i] + (corners[(i + 1) % 4] - corners[i]) * (k / 5.0));
+    }
+  }
+  const std::vector<Eigen::Vector2d> faces = swipebot_planner::rectangleFaces(hull);
+  ASSERT_EQ(faces.size(), 4u);
+  for (const Eigen::Vector2d& expected : { u, Eigen::Vector2d(-u), v, Eigen::Vector2d(-v) })
+  {
+    EXPECT_TRUE(
+        std::any_of(faces.begin(), faces.end(), [&](const Eigen::Vector2d& f) { return f.dot(expected) > 0.999; }))
+        << expected.transpose();
+  }
+  EXPECT_TRUE(swipebot_planner::rectangleFaces({ Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0) }).empty());
+}
+
 TEST(PathTools, PushDirectionAvoidsDrivingTheObjectIntoAnObstacle)
 {
   // A square box with a barrel 0.1 m above it; the plan crosses it diagonally, a little closer to +y.
