@@ -10,6 +10,7 @@ namespace swipebot_planner
 namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kBackwards = -0.1;  // cos of about 96 degrees: a face this far from the crossing pushes back
 
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
@@ -598,6 +599,24 @@ std::vector<Eigen::Vector2d> rectangleFaces(const std::vector<Eigen::Vector2d>& 
   }
   const Eigen::Vector2d normal(-axis.y(), axis.x());
   return { axis, -axis, normal, -normal };
+}
+
+std::vector<Eigen::Vector2d> otherFaces(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& crossing,
+                                        const std::vector<Eigen::Vector2d>& looked,
+                                        const std::vector<Eigen::Vector2d>& jammed, double min_angle)
+{
+  const double cos_min = std::cos(min_angle);
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& face : rectangleFaces(footprint))
+  {
+    const bool seen = std::any_of(looked.begin(), looked.end(),
+                                  [&](const Eigen::Vector2d& l) { return face.dot(l.normalized()) > cos_min; });
+    if (face.dot(crossing.normalized()) > kBackwards && !seen && !nearJammed(face, jammed))
+    {
+      out.push_back(face);
+    }
+  }
+  return out;
 }
 
 bool pushDirection(const SearchGrid& grid, const Path& path, uint32_t object_id,

@@ -1031,21 +1031,16 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       }
     }
   }
-  // Then the faces not looked at: the loop above stops at the first face that does not push clear of obstacles for
-  // push_sweep_distance, but a short push sideways, up to a wall, can open the gap beside the object (random:62).
-  // Not one back towards where the plan comes from (a pre-push pose on the far side, rarely reachable).
+  // Then the faces not looked at (otherFaces) with a free pre-push pose: the loop above stops at the first face that
+  // does not push clear of obstacles for push_sweep_distance, but a short push sideways, up to a wall, can open the
+  // gap beside the object (random:62).
   if (object && n.push_outcome_other_faces && crossing.norm() > 0.5)
   {
     const MovableObject movable = fromMsg(*object);
-    for (const Eigen::Vector2d& face : rectangleFaces(footprint))
+    for (const Eigen::Vector2d& face :
+         otherFaces(footprint, crossing, looked, jammed, std::max(n.push_outcome_off_face_angle, 0.05)))
     {
-      // A face nearer than push_outcome_off_face_angle to a push looked at was looked at (the first push looked at
-      // is the plan's crossing, often 40 degrees off every face).
-      const bool seen = std::any_of(looked.begin(), looked.end(),
-                                    [&](const Eigen::Vector2d& l)
-                                    { return face.dot(l) > std::cos(std::max(n.push_outcome_off_face_angle, 0.05)); });
-      if (face.dot(crossing) > -0.1 && !seen && !nearJammed(face, jammed) && prePushFor(movable, face).free &&
-          opens(face, " onto another face"))
+      if (prePushFor(movable, face).free && opens(face, " onto another face"))
       {
         return true;
       }

@@ -500,6 +500,28 @@ TEST(PathTools, RectangleFacesAreTheNormalsOfAManyEdgedHullsBoundingRectangle)
   EXPECT_TRUE(swipebot_planner::rectangleFaces({ Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0) }).empty());
 }
 
+TEST(PathTools, OtherFacesAreTheOnesNoPushLookedAtNorJammedNorBackwards)
+{
+  // A box turned 0.3 rad (faces u, -u, v, -v); the plan crosses it 40 degrees off -v, and that crossing was looked
+  // at: -v is still to look at (a 45-degree test would hide it), and so is u; -u points back against the crossing.
+  const double yaw = 0.3;
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), v(-u.y(), u.x());
+  const std::vector<Eigen::Vector2d> box = { 0.3 * u + 0.2 * v, -0.3 * u + 0.2 * v, -0.3 * u - 0.2 * v,
+                                             0.3 * u - 0.2 * v };
+  const double off = 40.0 * M_PI / 180.0;
+  const Eigen::Vector2d crossing = std::cos(off) * -v + std::sin(off) * u;
+  const auto has = [](const std::vector<Eigen::Vector2d>& faces, const Eigen::Vector2d& f)
+  { return std::any_of(faces.begin(), faces.end(), [&](const Eigen::Vector2d& g) { return g.dot(f) > 0.999; }); };
+  std::vector<Eigen::Vector2d> faces = swipebot_planner::otherFaces(box, crossing, { crossing }, {}, 0.26);
+  EXPECT_TRUE(has(faces, -v));
+  EXPECT_TRUE(has(faces, u));
+  EXPECT_FALSE(has(faces, -u));
+  EXPECT_FALSE(has(faces, v));
+  // Looked at already, or jammed: not again.
+  faces = swipebot_planner::otherFaces(box, crossing, { crossing, u }, { -v }, 0.26);
+  EXPECT_TRUE(faces.empty());
+}
+
 TEST(PathTools, PushDirectionAvoidsDrivingTheObjectIntoAnObstacle)
 {
   // A square box with a barrel 0.1 m above it; the plan crosses it diagonally, a little closer to +y.
