@@ -6,20 +6,23 @@ only be driven deeper into it). This search asks the narrower question a pushing
 sequence of at most ``max_pushes`` pushes, each a straight translation of one object along one direction
 with the robot's disc right behind it, after which a way leads to the goal?
 
-The model (quasi-static, geometric; what it leaves out is what makes it a *lower* bound on solvability):
+The model (quasi-static, geometric):
 
 * the grid, the robot disc and the objects are those of the solvable rule: walls, unmovable objects and
   objects the drive cannot push (sliding friction above ``max_push_force``) stay; fragile ones keep their
   class's ``keep_out_m`` from the robot and ``fragile_clearance`` from a pushed object;
-* a push moves one object along a face normal (boxes, trolleys: the four of its footprint) or one of eight
-  compass directions (round objects), without turning it; the robot starts it from a stand point its disc
-  reaches, ``standoff`` behind the object's support along the push, and follows it;
+* a push moves one object, without turning it, along one of eight compass directions, or (boxes, trolleys)
+  along a face normal of its footprint and, with ``off_face``, the compass directions too (the planner pushes
+  off the faces as well; the real object then turns as it goes, which the model leaves out); the robot starts
+  it from a stand point its disc reaches, ``standoff`` behind the object's support along the push, and
+  follows it;
 * neither the object's sweep nor the robot's may touch anything else (no chain pushes, no scraping);
 * a push is ``push_lengths`` long, or as long as the sweep allows (up to the longest of them).
 
-A push that turns the object, a chain of two objects pushed together, a robot that pushes from a corner:
-real pushes the model cannot make. So ``solved`` means "solvable by pushing" with a witness sequence, and
-not ``solved`` with ``complete`` means "not within ``max_pushes`` such pushes".
+A push that turns the object, a chain of two objects pushed together, a third push, a robot that pushes from a
+corner: real pushes the model cannot make, so not ``solved`` with ``complete`` means "not within ``max_pushes``
+such pushes", not "unsolvable". And the simulated object may turn or jam where the model slides it, so a
+witness says a pushing robot has a way, not that every push of it would go as drawn.
 """
 
 from __future__ import annotations
@@ -47,6 +50,7 @@ class PushSearchParams:
     push_lengths: tuple[float, ...] = (0.3, 0.6, 1.0, 1.5)  # m; plus the longest free push below the last
     standoff: float = 0.05  # m between the robot's rim and the object at the stand point
     fragile_clearance: float = 0.15  # m a pushed object keeps from a fragile one (the planner's push_fragile_clearance)
+    off_face: bool = True  # a four-cornered object is pushed along the eight compass directions too (it would turn)
     max_states: int = 20000  # states expanded or tested before the search gives up (complete = False)
 
     def validate(self) -> None:
@@ -142,16 +146,21 @@ def grow(mask: np.ndarray, radius_cells: int) -> np.ndarray:
     return ndimage.distance_transform_edt(~mask) <= radius_cells
 
 
-def push_directions(footprint: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
-    """A four-cornered footprint's face normals (pushes that do not turn it), else eight compass directions."""
+COMPASS = [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)]
+
+
+def push_directions(footprint: Sequence[tuple[float, float]], off_face: bool = False) -> list[tuple[float, float]]:
+    """A four-cornered footprint's face normals (pushes that do not turn it; with off_face the eight compass
+    directions after them), else the eight compass directions."""
     if len(footprint) == 4:
         out = []
         for i in range(4):
             (xa, ya), (xb, yb) = footprint[i], footprint[(i + 1) % 4]
             n = math.hypot(xb - xa, yb - ya)
             out.append(((yb - ya) / n, -(xb - xa) / n))  # the outward normal of a counter-clockwise edge
-        return [(-x, -y) for x, y in out]  # pushing a face moves the object away from it
-    return [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)]
+        faces = [(-x, -y) for x, y in out]  # pushing a face moves the object away from it
+        return faces + (COMPASS if off_face else [])
+    return list(COMPASS)
 
 
 @dataclasses.dataclass
@@ -209,7 +218,7 @@ def search_pushes(
             poly = footprint(obj)
             cx = sum(x for x, _ in poly) / len(poly)
             cy = sum(y for _, y in poly) / len(poly)
-            movables.append(_Movable(obj.name, np.argwhere(cells), (cx, cy), poly, push_directions(poly)))
+            movables.append(_Movable(obj.name, np.argwhere(cells), (cx, cy), poly, push_directions(poly, p.off_face)))
         else:
             fixed |= cells
     robot_static = fixed | robot_keep_out

@@ -1,5 +1,6 @@
 """The ground-truth push search: straight pushes that open a way, and the ways the deletion rule wrongly counts."""
 
+import dataclasses
 import json
 import math
 
@@ -46,12 +47,17 @@ def test_a_box_turned_across_the_corridor_is_pushed_along_its_face_normal_toward
 
 
 def test_a_box_filling_the_corridor_can_only_be_driven_along_it(classes):
-    # Square to the walls with 0.5 m each side: the robot can stand only behind it (no room beside it),
-    # and pushing it along the closed corridor never opens a side. The deletion rule calls it solvable.
-    scene = corridor(box(2.5, 0.0))
+    # A 0.5 m box square to the walls of a 1.4 m corridor, 0.45 m each side: the robot can stand only right
+    # behind it (not beside it, nor diagonally behind it), and pushing it along the closed corridor never opens
+    # a side. The deletion rule calls it solvable.
+    scene = corridor(box(2.5, 0.0, size=0.5), width=1.4)
     assert shortest_path(scene, classes, max_push_force=70.0, keep_out=True) is not None
     result = search_pushes(scene, classes)
     assert not result.solved and result.complete and result.states > 1
+    # In a 1.5 m corridor the robot stands diagonally behind it, and a push off its faces opens the way.
+    wider = corridor(box(2.5, 0.0, size=0.5), width=1.5)
+    assert search_pushes(wider, classes).solved
+    assert not search_pushes(wider, classes, PushSearchParams(off_face=False)).solved
 
 
 def test_an_object_too_heavy_for_the_drive_stays(classes):
@@ -65,9 +71,10 @@ def test_a_push_never_drives_the_object_near_a_vase(classes):
     # keep-out); pushing it up opens the lower side but brings the box within 0.15 m of the vase.
     vase = ObjectSpec("vase", "glass_vase", (0.2, 0.2, 0.4), 2.0, Pose2D(2.8, 0.68, 0.0))
     scene = corridor(box(2.5, 0.0, yaw=math.pi / 4), vase)
-    careless = search_pushes(scene, classes, PushSearchParams(fragile_clearance=0.0))
+    faces_only = PushSearchParams(off_face=False)
+    careless = search_pushes(scene, classes, dataclasses.replace(faces_only, fragile_clearance=0.0))
     assert careless.solved and careless.pushes[0].direction[1] > 0.5
-    assert not search_pushes(scene, classes).solved
+    assert not search_pushes(scene, classes, faces_only).solved
 
 
 def test_push_directions_are_face_normals_of_a_box_and_eight_for_round_objects():
@@ -75,6 +82,7 @@ def test_push_directions_are_face_normals_of_a_box_and_eight_for_round_objects()
     dirs = push_directions(square)
     assert sorted((round(x), round(y)) for x, y in dirs) == [(-1, 0), (0, -1), (0, 1), (1, 0)]
     assert dirs[0] == pytest.approx((0.0, -1.0))  # pushing the top face moves the box down
+    assert len(push_directions(square, off_face=True)) == 12 and push_directions(square, off_face=True)[:4] == dirs
     disc = [(math.cos(a * math.pi / 8), math.sin(a * math.pi / 8)) for a in range(16)]
     assert len(push_directions(disc)) == 8
 
