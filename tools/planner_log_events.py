@@ -28,6 +28,7 @@ EVENTS = {
     "wedged": "wedged",
     "retry": "pushing it again another way",
     "off_face": "off its faces instead",
+    "onto_other_face": "onto another face instead",
     "ran_into": "ran into something",
     "look_round": "turning in place to look round",
     "path_after_turn": "a path again after turning",
