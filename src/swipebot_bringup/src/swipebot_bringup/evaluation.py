@@ -199,20 +199,13 @@ def shortest_path_length(
 
 
 def inflate(blocked: np.ndarray, radius_cells: int) -> np.ndarray:
-    """Dilate a boolean grid by a disc of the given radius (in cells)."""
-    out = blocked.copy()
-    if radius_cells <= 0:
-        return out
-    h, w = blocked.shape
-    rows, cols = np.nonzero(blocked)
-    for dr in range(-radius_cells, radius_cells + 1):
-        for dc in range(-radius_cells, radius_cells + 1):
-            if dr * dr + dc * dc > radius_cells * radius_cells:
-                continue
-            r = np.clip(rows + dr, 0, h - 1)
-            c = np.clip(cols + dc, 0, w - 1)
-            out[r, c] = True
-    return out
+    """Dilate a boolean grid by a disc of the given radius (in cells): the cells within radius_cells of a True
+    cell, centre to centre (Euclidean distance transform)."""
+    from scipy import ndimage
+
+    if radius_cells <= 0 or not blocked.any():
+        return blocked.copy()
+    return ndimage.distance_transform_edt(~blocked) <= radius_cells
 
 
 @dataclasses.dataclass

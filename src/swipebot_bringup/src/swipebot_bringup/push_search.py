@@ -34,7 +34,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from swipebot_bringup.evaluation import ROBOT_PUSH_FORCE_N, wall_polygon
+from swipebot_bringup.evaluation import ROBOT_PUSH_FORCE_N, inflate, wall_polygon
 
 GRAVITY = 9.81
 
@@ -137,15 +137,6 @@ class Grid:
         return (r, c) if 0 <= r < self.height and 0 <= c < self.width else None
 
 
-def grow(mask: np.ndarray, radius_cells: int) -> np.ndarray:
-    """The cells within radius_cells of a True cell, centre to centre: ``evaluation.inflate``'s disc."""
-    from scipy import ndimage
-
-    if radius_cells <= 0 or not mask.any():
-        return mask.copy()
-    return ndimage.distance_transform_edt(~mask) <= radius_cells
-
-
 COMPASS = [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)]
 
 
@@ -211,8 +202,8 @@ def search_pushes(
             cls = None
         cells = grid.fill_polygon(footprint(obj))
         if cls is not None and cls.fragile:
-            robot_keep_out |= grow(cells, int(round(cls.keep_out_m / res)))
-            object_keep_out |= grow(cells, int(round(p.fragile_clearance / res)))
+            robot_keep_out |= inflate(cells, int(round(cls.keep_out_m / res)))
+            object_keep_out |= inflate(cells, int(round(p.fragile_clearance / res)))
             fixed |= cells
         elif _pushable(obj, cls, p.max_push_force):
             poly = footprint(obj)
@@ -242,7 +233,7 @@ def search_pushes(
         return occ
 
     def free_space(occupied: np.ndarray) -> np.ndarray:
-        return ~grow(occupied, r_cells)
+        return ~inflate(occupied, r_cells)
 
     def reachable(free: np.ndarray, cell: tuple[int, int]) -> np.ndarray | None:
         # The robot's own cell counts as free (it stands there), as in the solvable rule's Dijkstra.
