@@ -3,7 +3,7 @@
 
     python3 tools/compare_batches.py A B   # A, B: evaluate --out folders (B usually the newer)
 
-Runs are matched by scenario and perception. Batches of the same code on the same corridors differ by a few flips
+Runs are matched by scenario, perception and repeat (evaluate --repeats). Batches of the same code on the same corridors differ by a few flips
 (the simulator runs as fast as the nodes let it), so a flip is a hint where to look, not a measurement by itself.
 """
 
@@ -14,7 +14,7 @@ import sys
 
 def runs(out: str) -> dict:
     with open(os.path.join(out, "runs.json")) as f:
-        return {(r["scenario"], r["perception"]): r for r in json.load(f)}
+        return {(r["scenario"], r["perception"], r.get("repeat", 0)): r for r in json.load(f)}
 
 
 def outcome(run: dict) -> str:
@@ -25,13 +25,13 @@ def outcome(run: dict) -> str:
 
 def main(a: str, b: str) -> int:
     ra, rb = runs(a), runs(b)
-    both = sorted(set(ra) & set(rb), key=lambda k: (k[1], int(k[0].split(":")[-1]) if k[0][-1].isdigit() else k[0]))
+    both = sorted(set(ra) & set(rb), key=lambda k: (k[1], int(k[0].split(":")[-1]) if k[0][-1].isdigit() else k[0], k[2]))
     if not both:
         print(f"no run in common between {a} and {b}", file=sys.stderr)
         return 2
     flips = [k for k in both if ra[k]["success"] != rb[k]["success"]]
     for k in flips:
-        print(f"{k[0]:12s} {k[1]:7s} {outcome(ra[k]):62s} -> {outcome(rb[k])}")
+        print(f"{k[0]:12s} {k[1]:7s} r{k[2]} {outcome(ra[k]):62s} -> {outcome(rb[k])}")
     for name, r in ((a, ra), (b, rb)):
         solvable = [k for k in both if r[k].get("solvable")]
         reached = sum(r[k]["success"] for k in both)

@@ -2,7 +2,8 @@
 
 For each scenario of the suite, each seed, each perception mode and each planner
 (SwipeBot, plus the lethal baseline with --baseline lethal, or the baseline alone with
---baseline lethal-only) it runs
+--baseline lethal-only) it runs, --repeats times (the same run again: runs differ, as the simulator
+runs as fast as the nodes let it),
 ``bringup --out DIR/runs/<run>`` headless on a free port, reads the run.json it
 writes, and writes DIR/runs.csv, DIR/runs.json, DIR/summary.md and DIR/summary.json. A batch stopped
 with Ctrl-C or SIGTERM stops its current run cleanly, writes them for the runs it finished (the summary
@@ -42,13 +43,24 @@ def runs_for(args) -> list[dict]:
         for scenario in scenarios:
             for perception in args.perception:
                 for baseline in planners:
-                    name = "%s-%s-s%d%s" % (
-                        scenario.replace(":", "_"),
-                        perception,
-                        seed,
-                        "-lethal" if baseline == "lethal" else "",
-                    )
-                    runs.append(dict(name=name, scenario=scenario, seed=seed, perception=perception, baseline=baseline))
+                    for repeat in range(args.repeats):
+                        name = "%s-%s-s%d%s%s" % (
+                            scenario.replace(":", "_"),
+                            perception,
+                            seed,
+                            "-lethal" if baseline == "lethal" else "",
+                            "-r%d" % repeat if args.repeats > 1 else "",
+                        )
+                        runs.append(
+                            dict(
+                                name=name,
+                                scenario=scenario,
+                                seed=seed,
+                                perception=perception,
+                                baseline=baseline,
+                                repeat=repeat,
+                            )
+                        )
     return runs
 
 
@@ -105,7 +117,7 @@ def run_one(run: dict, out_dir: str, timeout: float, params: Sequence[str] = ())
             "bringup exited with code %d before recording (see %s/bringup.log)" % (rc, run_dir),
             None, 0.0, 20.0, [], {}, {}, [],
         )  # fmt: skip
-    return ev.metrics(record)
+    return dataclasses.replace(ev.metrics(record), repeat=run.get("repeat", 0))
 
 
 def main(argv=None) -> int:
@@ -123,12 +135,21 @@ def main(argv=None) -> int:
         "(to pair with an earlier SwipeBot batch of the same scenarios and seeds)",
     )
     parser.add_argument(
+        "--repeats",
+        type=int,
+        default=1,
+        help="runs of each scenario, seed, perception and planner (> 1: the summary also counts the solvable "
+        "corridors reached every time, some of the times and never)",
+    )
+    parser.add_argument(
         "--timeout", type=float, default=300.0, help="seconds of simulated time per run (bringup --timeout)"
     )
     add_param_argument(parser, "; passed to every run's bringup")
     args = parser.parse_args(argv)
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")
+    if args.repeats < 1:
+        parser.error("--repeats must be >= 1")
     for text in args.params:
         try:
             parse_param(text)

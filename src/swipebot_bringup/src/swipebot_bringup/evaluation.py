@@ -233,6 +233,40 @@ class RunMetrics:
     true_objects: int = 0
     tracked_objects: int | None = None
     push_solvable: bool | None = None
+    repeat: int = 0  # which repeat of the same scenario, seed, perception and planner (evaluate --repeats)
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float] | None:
+    """The Wilson score interval of a success rate (95 % for z = 1.96): where the rate of the runs' process lies,
+    given successes of n runs. Unlike the normal approximation it stays within [0, 1] and is honest at 0 or n
+    successes, the usual case for a suite of a few dozen runs. None for n = 0."""
+    if n <= 0:
+        return None
+    if not 0 <= successes <= n:
+        raise ValueError("successes must lie in [0, n], got %d of %d" % (successes, n))
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (0.0 if successes == 0 else centre - half), (1.0 if successes == n else centre + half)
+
+
+def repeat_consistency(rows: Sequence[RunMetrics]) -> dict[str, int] | None:
+    """How the solvable corridors of rows fared over their repeats (rows with the same scenario, seed,
+    perception and planner): reached in every run, in some, in none. None unless some corridor ran more than
+    once. What a single batch cannot tell apart: a corridor the stack fails every time (a systematic failure)
+    from one it fails now and then (the simulator runs as fast as the nodes let it, so runs differ)."""
+    runs: dict[tuple, list[bool]] = {}
+    for r in rows:
+        if r.solvable:
+            runs.setdefault((r.scenario, r.seed, r.perception, r.baseline), []).append(r.success)
+    if not any(len(v) > 1 for v in runs.values()):
+        return None
+    return {
+        "corridors": len(runs),
+        "always": sum(1 for v in runs.values() if all(v)),
+        "sometimes": sum(1 for v in runs.values() if any(v) and not all(v)),
+        "never": sum(1 for v in runs.values() if not any(v)),
+    }
 
 
 def metrics(record: RunRecord) -> RunMetrics:
@@ -291,6 +325,10 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "runs": len(items),
                 "success_rate": len(ok) / len(items),
                 "solvable_runs": sum(1 for r in items if r.solvable),
+                "success_ci_solvable": wilson_interval(
+                    sum(1 for r in items if r.solvable and r.success), sum(1 for r in items if r.solvable)
+                ),
+                "repeats": repeat_consistency(items),
                 "success_rate_solvable": (
                     sum(1 for r in items if r.solvable and r.success) / sum(1 for r in items if r.solvable)
                     if any(r.solvable for r in items)
@@ -325,20 +363,21 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
 
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
-        "| scenario | perception | planner | runs | success | success (solvable) | success (solvable, %.0f cm to spare)"
+        "| scenario | perception | planner | runs | success | success (solvable) | 95 %% interval (solvable)"
+        " | success (solvable, %.0f cm to spare)"
         " | success (push-solvable) | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts"
         " | fragile moved | mean INS"
         " | failed, way open | failed solvable: still solvable / made unsolvable | object ids per object |"
         % (100 * MIN_CLEARANCE_M)
     )
-    lines = [head, "|" + "---|" * 17]
+    lines = [head, "|" + "---|" * 18]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -348,6 +387,9 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 "—"
                 if s["success_rate_solvable"] is None
                 else "%.0f %% of %d" % (100 * s["success_rate_solvable"], s["solvable_runs"]),
+                "—"
+                if not s.get("success_ci_solvable")
+                else "%.0f–%.0f %%" % tuple(100 * v for v in s["success_ci_solvable"]),
                 "—"
                 if s.get("success_rate_roomy") is None
                 else "%.0f %% of %d" % (100 * s["success_rate_roomy"], s["roomy_runs"]),
@@ -366,4 +408,26 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 fmt(s.get("tracked_per_object"), "%.2f"),
             )
         )
+    repeated = [s for s in summary if s.get("repeats")]
+    if repeated:
+        lines += [
+            "",
+            "| scenario | perception | planner | solvable corridors (over their repeats) | reached every time"
+            " | some of the times | never |",
+            "|" + "---|" * 7,
+        ]
+        for s in repeated:
+            c = s["repeats"]
+            lines.append(
+                "| %s | %s | %s | %d | %d | %d | %d |"
+                % (
+                    s["scenario"],
+                    s["perception"],
+                    "lethal baseline" if s["baseline"] == "lethal" else "SwipeBot",
+                    c["corridors"],
+                    c["always"],
+                    c["sometimes"],
+                    c["never"],
+                )
+            )
     return "\n".join(lines) + "\n"

@@ -105,7 +105,7 @@ def test_summary_and_table():
     ]
     s = ev.summarize(tight)[0]
     assert (s["success_rate_solvable"], s["roomy_runs"], s["success_rate_roomy"]) == (0.5, 1, 1.0)
-    assert "| 50 % of 2 | 100 % of 1 |" in ev.markdown_table([s])
+    assert "| 50 % of 2 | 9–91 % | 100 % of 1 |" in ev.markdown_table([s])
     # The push search's solvable: the runs whose corridor has a witness (push_solvable True) only.
     witnessed = [
         ev.metrics(record(solvable=True, push_solvable=True)),
@@ -115,7 +115,7 @@ def test_summary_and_table():
     ]
     s = ev.summarize(witnessed)[0]
     assert (s["success_rate_solvable"], s["push_solvable_runs"], s["success_rate_push_solvable"]) == (0.5, 2, 0.5)
-    assert "| 50 % of 4 | — | 50 % of 2 |" in ev.markdown_table([s])
+    assert "| 50 % of 4 | 15–85 % | — | 50 % of 2 |" in ev.markdown_table([s])
     assert ev.RunRecord.from_dict(record(push_solvable=True).to_dict()).push_solvable is True
     # Failures with a way open at the end (the stack gave up on a passable world) are counted apart.
     failed = [
@@ -228,8 +228,10 @@ def test_the_baseline_runs_beside_swipebot_or_alone():
 
     from swipebot_bringup import batch
 
-    def planners(baseline):
-        args = argparse.Namespace(suite="random", seeds=2, first_seed=50, perception=["oracle"], baseline=baseline)
+    def planners(baseline, repeats=1):
+        args = argparse.Namespace(
+            suite="random", seeds=2, first_seed=50, perception=["oracle"], baseline=baseline, repeats=repeats
+        )
         return [(r["scenario"], r["baseline"], r["name"]) for r in batch.runs_for(args)]
 
     assert planners("none") == [
@@ -242,6 +244,47 @@ def test_the_baseline_runs_beside_swipebot_or_alone():
         ("random:50", "lethal", "random_50-oracle-s50-lethal"),
         ("random:51", "lethal", "random_51-oracle-s51-lethal"),
     ]
+    # Repeats: the same run again, one folder each.
+    assert [n for _, _, n in planners("none", repeats=2)] == [
+        "random_50-oracle-s50-r0",
+        "random_50-oracle-s50-r1",
+        "random_51-oracle-s51-r0",
+        "random_51-oracle-s51-r1",
+    ]
+
+
+def test_wilson_interval():
+    assert ev.wilson_interval(0, 0) is None
+    lo, hi = ev.wilson_interval(40, 48)
+    assert 0.70 < lo < 0.72 and 0.91 < hi < 0.93  # 83 % of 48: 70-91 %
+    lo, hi = ev.wilson_interval(48, 48)
+    assert hi == 1.0 and 0.92 < lo < 0.93  # all of 48 leaves the rate's lower end at 93 %, not 100 %
+    lo, hi = ev.wilson_interval(0, 5)
+    assert lo == 0.0 and 0.43 < hi < 0.44
+    with pytest.raises(ValueError, match="successes"):
+        ev.wilson_interval(6, 5)
+
+
+def test_repeats_tell_systematic_failures_from_chance_ones():
+    rows = [
+        ev.metrics(record(seed=0, solvable=True)),
+        ev.metrics(record(seed=0, solvable=True)),
+        ev.metrics(record(seed=1, solvable=True)),
+        ev.metrics(record(seed=1, success=False, solvable=True)),
+        ev.metrics(record(seed=2, success=False, solvable=True)),
+        ev.metrics(record(seed=2, success=False, solvable=True)),
+        ev.metrics(record(seed=3, success=False, solvable=False)),  # not solvable: not counted
+        ev.metrics(record(seed=3, success=False, solvable=False)),
+    ]
+    s = ev.summarize(rows)[0]
+    assert s["repeats"] == {"corridors": 3, "always": 1, "sometimes": 1, "never": 1}
+    assert s["success_ci_solvable"] == ev.wilson_interval(3, 6)
+    table = ev.markdown_table([s])
+    assert "| 50 % of 6 | 19–81 % |" in table
+    assert table.splitlines()[-1] == "| paper_1 | oracle | SwipeBot | 3 | 1 | 1 | 1 |"
+    # One run per corridor: no such table.
+    assert ev.summarize(rows[::2])[0]["repeats"] is None
+    assert "reached every time" not in ev.markdown_table(ev.summarize(rows[::2]))
 
 
 def test_a_stopped_batch_keeps_the_runs_it_finished(tmp_path, monkeypatch):
