@@ -25,7 +25,9 @@ def outcome(run: dict) -> str:
 
 def main(a: str, b: str) -> int:
     ra, rb = runs(a), runs(b)
-    both = sorted(set(ra) & set(rb), key=lambda k: (k[1], int(k[0].split(":")[-1]) if k[0][-1].isdigit() else k[0], k[2]))
+    both = sorted(
+        set(ra) & set(rb), key=lambda k: (k[1], int(k[0].split(":")[-1]) if k[0][-1].isdigit() else k[0], k[2])
+    )
     if not both:
         print(f"no run in common between {a} and {b}", file=sys.stderr)
         return 2
