@@ -3,8 +3,9 @@
 
     python3 tools/compare_batches.py A B   # A, B: evaluate --out folders (B usually the newer)
 
-Runs are matched by scenario, perception and repeat (evaluate --repeats). Batches of the same code on the same corridors differ by a few flips
-(the simulator runs as fast as the nodes let it), so a flip is a hint where to look, not a measurement by itself.
+Runs are matched by scenario, perception and repeat (evaluate --repeats). Batches of the same code on the same
+corridors differ by a few flips (the simulator runs as fast as the nodes let it), so a flip is a hint where to look,
+not a measurement by itself.
 """
 
 import json
