@@ -38,7 +38,8 @@ EXPECTED_FAILURES = {  # scenario: why its correct outcome is a clear failure
 def runs_for(args) -> list[dict]:
     runs = []
     planners = {"none": ["none"], "lethal": ["none", "lethal"], "lethal-only": ["lethal"]}[args.baseline]
-    for seed in range(args.first_seed, args.first_seed + args.seeds):
+    seeds = getattr(args, "corridors", None) or range(args.first_seed, args.first_seed + args.seeds)
+    for seed in seeds:
         scenarios = ["random:%d" % seed] if args.suite == "random" else SUITES[args.suite]
         for scenario in scenarios:
             for perception in args.perception:
@@ -125,6 +126,14 @@ def main(argv=None) -> int:
     parser.add_argument("--suite", choices=["paper", "shipped", "random"], default="paper")
     parser.add_argument("--seeds", type=int, default=5, help="seeds per scenario (random: number of corridors)")
     parser.add_argument("--first-seed", type=int, default=0)
+    parser.add_argument(
+        "--corridors",
+        type=int,
+        nargs="+",
+        metavar="SEED",
+        help="random suite: these corridors (random:SEED, run with --seed SEED) instead of --first-seed and --seeds, "
+        "e.g. a batch's failures again",
+    )
     parser.add_argument("--out", required=True, help="output folder")
     parser.add_argument("--perception", nargs="+", choices=["oracle", "cnn"], default=["oracle"])
     parser.add_argument(
@@ -150,6 +159,8 @@ def main(argv=None) -> int:
         parser.error("--seeds must be >= 1")
     if args.repeats < 1:
         parser.error("--repeats must be >= 1")
+    if args.corridors and args.suite != "random":
+        parser.error("--corridors needs --suite random")
     for text in args.params:
         try:
             parse_param(text)

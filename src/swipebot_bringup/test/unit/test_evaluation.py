@@ -221,6 +221,10 @@ def test_evaluate_passes_each_param_to_every_run_and_refuses_a_malformed_one(tmp
     with pytest.raises(SystemExit) as err:
         batch.main(["--suite", "paper", "--out", str(tmp_path), "--param", "costmap/confirm_frames=1"])
     assert err.value.code == 2 and "no node 'costmap'" in capsys.readouterr().err
+    for bad, says in ((["--repeats", "0"], "--repeats must be >= 1"), (["--corridors", "52"], "needs --suite random")):
+        with pytest.raises(SystemExit) as err:
+            batch.main(["--suite", "paper", "--out", str(tmp_path)] + bad)
+        assert err.value.code == 2 and says in capsys.readouterr().err
 
 
 def test_the_baseline_runs_beside_swipebot_or_alone():
@@ -244,6 +248,11 @@ def test_the_baseline_runs_beside_swipebot_or_alone():
         ("random:50", "lethal", "random_50-oracle-s50-lethal"),
         ("random:51", "lethal", "random_51-oracle-s51-lethal"),
     ]
+    # Chosen corridors (a batch's failures again), in the order given.
+    args = argparse.Namespace(
+        suite="random", seeds=1, first_seed=0, corridors=[97, 52], perception=["oracle"], baseline="none", repeats=1
+    )
+    assert [r["name"] for r in batch.runs_for(args)] == ["random_97-oracle-s97", "random_52-oracle-s52"]
     # Repeats: the same run again, one folder each.
     assert [n for _, _, n in planners("none", repeats=2)] == [
         "random_50-oracle-s50-r0",
