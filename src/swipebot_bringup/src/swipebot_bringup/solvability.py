@@ -68,7 +68,13 @@ def batch_outcomes(folder: str) -> dict[str, list[bool]]:
 
 
 def rate(reached: int, of: int) -> str:
-    return "%d / %d (%.0f %%)" % (reached, of, 100.0 * reached / of) if of else "0 / 0"
+    """ "40 / 48 (83 %, 95 % interval 70–91 %)": the share with its Wilson interval (evaluation.wilson_interval)."""
+    from swipebot_bringup.evaluation import wilson_interval
+
+    if not of:
+        return "0 / 0"
+    lo, hi = wilson_interval(reached, of)
+    return "%d / %d (%.0f %%, 95 %% interval %.0f–%.0f %%)" % (reached, of, 100.0 * reached / of, 100 * lo, 100 * hi)
 
 
 def report(verdicts: list[Verdict], batches: dict[str, dict[str, list[bool]]], params: PushSearchParams) -> str:

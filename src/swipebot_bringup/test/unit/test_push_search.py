@@ -109,5 +109,6 @@ def test_the_report_scores_a_batch_on_both_kinds_of_solvable(tmp_path, classes):
     assert (tmp_path / "random_81.png").stat().st_size > 10000
     text = solvability.report([verdict], {str(tmp_path): outcomes}, params)
     assert (
-        "reached 0 / 1 (0 %) of the runs on the rule's solvable scenarios, 0 / 1 (0 %) on those with a witness" in text
+        "reached 0 / 1 (0 %, 95 % interval 0–79 %) of the runs on the rule's solvable scenarios, 0 / 1 (0 %, 95 % "
+        "interval 0–79 %) on those with a witness" in text
     )
