@@ -346,3 +346,40 @@ int main(int argc, char** argv)
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST(PushOutcome, WithNoWayOpenTheObjectIsPushedTheWayWithTheMostRoom)
+{
+  // random:54: as planned (0.85, -0.52) the box had 0.25 m before the trolley; along the corridor 3 m.
+  const Eigen::Vector2d planned(0.85, -0.52), up(0.52, 0.85), along(1.0, -0.09);
+  const std::vector<LookedPush> looked = { { planned, 0.25 }, { up, 0.0 }, { along, 3.0 } };
+  EXPECT_EQ(roomiestPush(looked, 0.25), along);
+  // Not for less than min_gain more room: as planned.
+  EXPECT_EQ(roomiestPush({ { planned, 0.25 }, { along, 0.45 } }, 0.25), planned);
+  EXPECT_EQ(roomiestPush({ { planned, 0.25 }, { along, 0.5 } }, 0.25), along);
+  EXPECT_EQ(roomiestPush({ { planned, 1.0 } }, 0.25), planned);
+  EXPECT_EQ(roomiestPush({}, 0.25), Eigen::Vector2d::Zero());
+}
+
+TEST(PushOutcome, TheRoomOfAPushEndsAtTheObstacleItWouldRunInto)
+{
+  // The room roomiestPush compares: a box 0.3 m below a lethal block (another object's unexplained points) has 0.25 m
+  // of room upwards in steps of 0.25 m, and the corridor's length along it.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.0, 0.9, 2.4, 1.3, 2.0);
+  const MovableObject block = box(0, 1.9, 1.6, 2.5, 1.9, 0.0);
+  markLethal(&costs, b, 0.25);
+  markLethal(&costs, block, 0.0);
+  PlanningWorld world;
+  world.costs = costs;
+  world.movable = { b };
+  AStarPlanner planner;
+  PushOutcomeParams params;
+  params.max_distance = 2.0;
+  const PushOutcome up = pushOutcome(world, 5, Eigen::Vector2d(0.0, 1.0), { 1.0, 1.1 }, { 5.0, 1.1 }, &planner, params);
+  const PushOutcome along =
+      pushOutcome(world, 5, Eigen::Vector2d(1.0, 0.0), { 1.0, 1.1 }, { 5.0, 1.1 }, &planner, params);
+  EXPECT_DOUBLE_EQ(up.room, 0.25);
+  EXPECT_DOUBLE_EQ(along.room, 2.0);
+  EXPECT_EQ(roomiestPush({ { Eigen::Vector2d(0.0, 1.0), up.room }, { Eigen::Vector2d(1.0, 0.0), along.room } }, 0.25),
+            Eigen::Vector2d(1.0, 0.0));
+}
