@@ -4,12 +4,12 @@
     python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder
 
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
-unseen space) or concluding that no push opens a way ("as planned", or the way with the most room), pushes turned to
-another face, set-asides, too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a
-plan found while turning), line-ups with nowhere to go, back-offs while approaching (and stalls short of the object)
-and the ways in given up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an
-object before its first push (push_peek: started, no place to look from, done, given up). The last line counts, per
-event, the runs with it and (in brackets) how many of those failed.
+unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
+too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
+line-ups with nowhere to go, back-offs while approaching (and stalls short of the object) and the ways in given
+up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object before its
+first push (push_peek: started, no place to look from, done, given up). The last line counts, per event, the runs
+with it and (in brackets) how many of those failed.
 """
 
 import glob
@@ -20,7 +20,6 @@ from collections import Counter
 
 EVENTS = {
     "as_planned": "there is no way round: pushing it as planned",
-    "roomiest": "the way with the most room, instead of as planned",
     "unseen_goal": "the goal is in unseen space",
     "other_face": "leaves no way past it; pushing it",
     "go_round": "going round it",

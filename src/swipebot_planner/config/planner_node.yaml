@@ -90,9 +90,6 @@ push_outcome_other_faces: true  # then pushes onto the faces not looked at yet, 
                                 #   push sideways, towards a wall, that opens the gap beside the object (random:62: a
                                 #   box pushed 0.3 m towards the wall, push_solvable's witness; the faces tried before
                                 #   all drove it on into the gap ahead)
-push_outcome_roomiest: false    # when no push looked at opens a way and there is no way round (pushed anyway): push
-                                #   the way with the most room (push_outcome_step more than the push as planned) instead:
-                                #   an object pushed into an obstacle a few cm on jams and wedges there (random:54)
 push_peek: true                 # while the goal is unseen, before the first push of an object drive to a place beside
                                 #   its front face (push-free) and face along the push: what the object hides from
                                 #   behind it (the gap it would be driven into, a vase) comes into view first

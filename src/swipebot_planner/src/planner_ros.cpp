@@ -144,7 +144,6 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
-  get("push_outcome_roomiest", n.push_outcome_roomiest);
   get("push_peek", n.push_peek);
   get("push_peek_clearance", n.push_peek_clearance);
   get("push_peek_max_distance", n.push_peek_max_distance);
@@ -968,14 +967,12 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   const std::vector<Eigen::Vector2d>& footprint = world_.find(id)->footprint;
   const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
   std::vector<Eigen::Vector2d> excluded = jammed, faces, looked;
-  std::vector<LookedPush> rooms;  // each push looked at with its room (roomiestPush)
   std::string tried;
   // Whether a push along candidate opens a way; if so it is the push (the first way looked at is avoided).
   const auto opens = [&](const Eigen::Vector2d& candidate, const char* how)
   {
     looked.push_back(candidate);
     const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, params);
-    rooms.push_back({ candidate, outcome.room });
     if (outcome.clears())
     {
       if (const swipebot_msgs::SemanticObject* o = findObject(id))
@@ -1067,22 +1064,10 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     force_replan_ = true;
     return false;
   }
-  const Eigen::Vector2d roomiest = n.push_outcome_roomiest ? roomiestPush(rooms, n.push_outcome_step) : *direction;
-  if (!rooms.empty() && roomiest.dot(*direction) < 1.0 - 1e-9)
-  {
-    ROS_INFO(
-        "planner: no push of object %u opens a way past it (%s) and there is no way round: pushing it (%.2f, %.2f), "
-        "the way with the most room, instead of as planned (%.0f ms)",
-        id, tried.c_str(), roomiest.x(), roomiest.y(), ms);
-    *direction = roomiest;
-  }
-  else
-  {
-    ROS_INFO(
-        "planner: no push of object %u opens a way past it (%s) and there is no way round: pushing it as planned "
-        "(%.0f ms)",
-        id, tried.c_str(), ms);
-  }
+  ROS_INFO(
+      "planner: no push of object %u opens a way past it (%s) and there is no way round: pushing it as planned "
+      "(%.0f ms)",
+      id, tried.c_str(), ms);
   outcome_released_.insert(id);
   return true;
 }

@@ -350,17 +350,6 @@ std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, 
   return out;
 }
 
-Eigen::Vector2d roomiestPush(const std::vector<LookedPush>& looked, double min_gain)
-{
-  if (looked.empty())
-  {
-    return Eigen::Vector2d::Zero();
-  }
-  const auto roomiest = std::max_element(looked.begin(), looked.end(),
-                                         [](const LookedPush& a, const LookedPush& b) { return a.room < b.room; });
-  return roomiest->room >= looked.front().room + min_gain ? roomiest->direction : looked.front().direction;
-}
-
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                AStarPlanner* planner, double clearance, bool without_pushing)
 {

@@ -86,8 +86,6 @@ struct NodeParams
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
                                          //   whose pre-push pose is free
-  bool push_outcome_roomiest = false;    // none opening a way and none round: push the way with the most room
-                                         //   (push_outcome_step more than as planned) instead of as planned
   bool push_peek = true;                 // while the goal is unseen, look past an object from beside its front face
                                          //   before its first push (peekViews): what it hides comes into view first
   double push_peek_clearance = 0.15;     // m: the robot's rim off the object's side there

@@ -109,22 +109,6 @@ std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, 
 bool lastSeenOnPath(const PlanningWorld& world, const Path& path, size_t from, double step, double min_distance,
                     Eigen::Vector2d* point);
 
-/** A push the look-ahead looked at: its direction (unit) and how far the object slides that way (PushOutcome::room). */
-struct LookedPush
-{
-  Eigen::Vector2d direction = Eigen::Vector2d::Zero();
-  double room = 0.0;
-};
-
-/**
- * The push to make when none looked at opens a way and there is no way round either (the object is pushed anyway):
- * of looked (the first is the push as planned), the one with the most room when that is at least min_gain m more than
- * the first's, else the first. An object pushed as planned into an obstacle a few centimetres on jams against it and,
- * driven on, wedges (random:54: 0.25 m of room, jammed after 0.6 m between a trolley and the wall, then found too
- * heavy; along the corridor it had 3 m). Zero for an empty looked.
- */
-Eigen::Vector2d roomiestPush(const std::vector<LookedPush>& looked, double min_gain);
-
 /** A convex footprint grown by distance (m): every face moved out by distance (a polygon offset with mitred corners);
  *  fewer than three points stay as they are. */
 std::vector<Eigen::Vector2d> grownFootprint(const std::vector<Eigen::Vector2d>& footprint, double distance);
