@@ -96,9 +96,6 @@ push_peek: true                 # while the goal is unseen, before the first pus
 push_peek_clearance: 0.15       # m: the robot's rim off the object's side there
 push_peek_max_distance: 3.0     # m: the longest drive there that is made
 push_peek_timeout: 20.0         # s: a look not done by then is given up
-push_peek_room: 0.1             # m beyond the robot's radius round a place to look from that must have been seen and be
-                                #   free of lethal cells (the plan may lead through unknown space, a place to stop at may
-                                #   not: random:97 stood wedged against a wall it had not seen, beside a barrel)
 
 # --- search grid (SearchGridParams) ---
 cost_weight: 3.0                # a step costs length * (1 + cost_weight * cost / 252), cost on costmap_2d's 0..252 scale

@@ -894,23 +894,6 @@ bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double dist
   return clear;
 }
 
-bool seenClearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double distance)
-{
-  Cell centre;
-  if (grid.raw_cost.empty() || !grid.worldToCell(p, &centre))
-  {
-    return false;
-  }
-  bool clear = true;
-  forEachCellNear(grid, { p }, distance,
-                  [&](const Cell& c, double d)
-                  {
-                    const uint8_t raw = grid.raw_cost[static_cast<size_t>(c.y) * grid.width + c.x];
-                    clear = clear && !(d < distance && (raw == kCostLethal || raw == kCostUnknown));
-                  });
-  return clear;
-}
-
 size_t zoneExitIndex(const SearchGrid& grid, const Path& path, uint32_t object_id)
 {
   bool entered = false;

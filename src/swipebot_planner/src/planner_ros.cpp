@@ -78,10 +78,9 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_off_face_angle must be in [0, pi/2)";
   }
-  if (!(push_peek_clearance >= 0.0) || !(push_peek_max_distance > 0.0) || !(push_peek_timeout > 0.0) ||
-      !(push_peek_room >= 0.0))
+  if (!(push_peek_clearance >= 0.0) || !(push_peek_max_distance > 0.0) || !(push_peek_timeout > 0.0))
   {
-    return "push_peek_clearance and push_peek_room must be >= 0, push_peek_max_distance and push_peek_timeout > 0";
+    return "push_peek_clearance must be >= 0, push_peek_max_distance and push_peek_timeout > 0";
   }
   return "";
 }
@@ -149,7 +148,6 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_peek_clearance", n.push_peek_clearance);
   get("push_peek_max_distance", n.push_peek_max_distance);
   get("push_peek_timeout", n.push_peek_timeout);
-  get("push_peek_room", n.push_peek_room);
   SearchGridParams& g = c.grid;
   get("cost_weight", g.cost_weight);
   get("nominal_speed", g.nominal_speed);
@@ -775,8 +773,7 @@ bool PlannerRos::startPeek(uint32_t id, const MovableObject& movable, const Eige
     {
       Path path;
       double length = 0.0;
-      if (seenClearOfLethal(grid_, from, config_.grid.robot_radius + n.push_peek_room) &&
-          peekPath(grid, robot, from, &path, &length) && (best.empty() || length < best_length))
+      if (peekPath(grid, robot, from, &path, &length) && (best.empty() || length < best_length))
       {
         best = std::move(path);
         best_length = length;
@@ -806,10 +803,6 @@ bool PlannerRos::continuePeek(const Eigen::Vector2d& robot)
   else if (double length = 0.0; !peekPath(peekGrid(), robot, peek_->from, &path, &length))
   {
     endPeek("no push-free way there any more");
-  }
-  else if (!seenClearOfLethal(grid_, peek_->from, config_.grid.robot_radius + config_.node.push_peek_room))
-  {
-    endPeek("an obstacle seen at the place to look from");
   }
   else
   {

@@ -295,14 +295,6 @@ double freeLateralOffset(const SearchGrid& grid, const Eigen::Vector2d& p, const
 bool clearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double distance);
 
 /**
- * True when every cell of the raw costmap with its centre within distance (m) of p has been seen and is not lethal:
- * room the robot knows it has there. The planner may lead through unknown space, but a place to drive to and stop at
- * must be known to have room (random:97: a place to look from beside a barrel, against a wall no sensor had seen yet,
- * where the robot then stood wedged for the rest of the run). False without raw costs.
- */
-bool seenClearOfLethal(const SearchGrid& grid, const Eigen::Vector2d& p, double distance);
-
-/**
  * Index of the first waypoint after the path has entered object_id's zone and left it again (path.size()
  * when it ends inside, or never enters).
  */

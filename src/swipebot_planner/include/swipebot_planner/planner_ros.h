@@ -91,8 +91,6 @@ struct NodeParams
   double push_peek_clearance = 0.15;     // m: the robot's rim off the object's side there
   double push_peek_max_distance = 3.0;   // m: the longest drive there that is made (a push-free one only)
   double push_peek_timeout = 20.0;       // s: a look not done by then is given up
-  double push_peek_room = 0.1;           // m beyond the robot's radius round a place to look from that must be seen
-                                         //   and lethal-free (seenClearOfLethal)
   std::string validate() const;
 };
 

@@ -772,39 +772,6 @@ TEST(PathTools, ARedirectTakesOnlyASideTheRobotCanStandBehind)
       << "the way it is pushed already is no redirect";
 }
 
-TEST(PathTools, APlaceToStopAtMustBeSeenToHaveRoom)
-{
-  // random:97: the place to look from lay beside a barrel, against a stretch of wall no sensor had seen; the plan
-  // may lead through unknown space, but the robot stopped there stood wedged. The lower wall's cells from x = 2 m to
-  // 3 m unknown here, as if a barrel hid them.
-  CostGrid costs = corridor();
-  for (int y = 0; y < costs.height; ++y)
-  {
-    for (int x = 0; x < costs.width; ++x)
-    {
-      const Eigen::Vector2d p = costs.cellCenter(Cell{ x, y });
-      if (p.x() > 2.0 && p.x() < 3.0 && p.y() < 0.6)
-      {
-        costs.cost[static_cast<size_t>(y) * costs.width + x] = kCostUnknown;
-      }
-    }
-  }
-  SearchGridParams params;
-  params.allow_unknown = true;
-  const SearchGrid grid = buildSearchGrid(costs, {}, {}, params);
-  const Eigen::Vector2d mid(4.0, 1.25), against_unseen(2.5, 0.75), against_seen(4.0, 0.6);
-  EXPECT_TRUE(seenClearOfLethal(grid, mid, 0.35));
-  EXPECT_TRUE(clearOfLethal(grid, against_unseen, 0.35)) << "control: nothing lethal known there";
-  EXPECT_FALSE(seenClearOfLethal(grid, against_unseen, 0.35)) << "unknown cells 0.15 m below";
-  EXPECT_TRUE(seenClearOfLethal(grid, against_unseen + Eigen::Vector2d(0.0, 0.25), 0.35));
-  EXPECT_FALSE(seenClearOfLethal(grid, against_seen, 0.4)) << "the seen wall's lethal row 0.35 m below";
-  EXPECT_TRUE(seenClearOfLethal(grid, against_seen, 0.3));
-  SearchGrid no_costs = grid;
-  no_costs.raw_cost.clear();
-  EXPECT_FALSE(seenClearOfLethal(no_costs, mid, 0.35)) << "nothing is known to have room";
-  EXPECT_FALSE(seenClearOfLethal(grid, Eigen::Vector2d(-1.0, 1.0), 0.35)) << "off the grid";
-}
-
 TEST(PathTools, APrePushPoseBesideAWallKeepsTheRobotOffIt)
 {
   // paper_2: a light box 0.5 x 0.6 m stands 0.02 m above the wall's lethal row. Pushed +x, the pre-push pose on its
