@@ -161,6 +161,8 @@ def main(argv=None) -> int:
         parser.error("--repeats must be >= 1")
     if args.corridors and args.suite != "random":
         parser.error("--corridors needs --suite random")
+    if args.corridors and len(set(args.corridors)) != len(args.corridors):
+        parser.error("--corridors: each corridor once (--repeats runs one again)")
     for text in args.params:
         try:
             parse_param(text)

@@ -221,7 +221,11 @@ def test_evaluate_passes_each_param_to_every_run_and_refuses_a_malformed_one(tmp
     with pytest.raises(SystemExit) as err:
         batch.main(["--suite", "paper", "--out", str(tmp_path), "--param", "costmap/confirm_frames=1"])
     assert err.value.code == 2 and "no node 'costmap'" in capsys.readouterr().err
-    for bad, says in ((["--repeats", "0"], "--repeats must be >= 1"), (["--corridors", "52"], "needs --suite random")):
+    for bad, says in (
+        (["--repeats", "0"], "--repeats must be >= 1"),
+        (["--corridors", "52"], "needs --suite random"),
+        (["--suite", "random", "--corridors", "52", "52"], "each corridor once"),
+    ):
         with pytest.raises(SystemExit) as err:
             batch.main(["--suite", "paper", "--out", str(tmp_path)] + bad)
         assert err.value.code == 2 and says in capsys.readouterr().err
