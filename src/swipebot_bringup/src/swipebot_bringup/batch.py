@@ -38,7 +38,7 @@ EXPECTED_FAILURES = {  # scenario: why its correct outcome is a clear failure
 def runs_for(args) -> list[dict]:
     runs = []
     planners = {"none": ["none"], "lethal": ["none", "lethal"], "lethal-only": ["lethal"]}[args.baseline]
-    seeds = getattr(args, "corridors", None) or range(args.first_seed, args.first_seed + args.seeds)
+    seeds = args.corridors or range(args.first_seed, args.first_seed + args.seeds)
     for seed in seeds:
         scenarios = ["random:%d" % seed] if args.suite == "random" else SUITES[args.suite]
         for scenario in scenarios:

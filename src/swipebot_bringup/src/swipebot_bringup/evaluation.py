@@ -313,6 +313,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
     out = []
     for (scenario, perception, baseline), items in sorted(groups.items()):
         ok = [r for r in items if r.success]
+        solvable = [r for r in items if r.solvable]
         roomy = [r for r in items if r.solvable and r.clearance_m is not None and r.clearance_m >= MIN_CLEARANCE_M]
         pushable = [r for r in items if r.push_solvable]
         times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
@@ -324,16 +325,10 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "baseline": baseline,
                 "runs": len(items),
                 "success_rate": len(ok) / len(items),
-                "solvable_runs": sum(1 for r in items if r.solvable),
-                "success_ci_solvable": wilson_interval(
-                    sum(1 for r in items if r.solvable and r.success), sum(1 for r in items if r.solvable)
-                ),
+                "solvable_runs": len(solvable),
+                "success_ci_solvable": wilson_interval(sum(1 for r in solvable if r.success), len(solvable)),
                 "repeats": repeat_consistency(items),
-                "success_rate_solvable": (
-                    sum(1 for r in items if r.solvable and r.success) / sum(1 for r in items if r.solvable)
-                    if any(r.solvable for r in items)
-                    else None
-                ),
+                "success_rate_solvable": (sum(1 for r in solvable if r.success) / len(solvable) if solvable else None),
                 "push_solvable_runs": len(pushable),
                 "success_rate_push_solvable": (
                     sum(1 for r in pushable if r.success) / len(pushable) if pushable else None
@@ -361,6 +356,10 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
     return out
 
 
+def _planner(summary_row: dict) -> str:
+    return "lethal baseline" if summary_row["baseline"] == "lethal" else "SwipeBot"
+
+
 def markdown_table(summary: Sequence[dict]) -> str:
     head = (
         "| scenario | perception | planner | runs | success | success (solvable) | 95 %% interval (solvable)"
@@ -381,7 +380,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
             % (
                 s["scenario"],
                 s["perception"],
-                "lethal baseline" if s["baseline"] == "lethal" else "SwipeBot",
+                _planner(s),
                 s["runs"],
                 100 * s["success_rate"],
                 "—"
@@ -423,7 +422,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 % (
                     s["scenario"],
                     s["perception"],
-                    "lethal baseline" if s["baseline"] == "lethal" else "SwipeBot",
+                    _planner(s),
                     c["corridors"],
                     c["always"],
                     c["sometimes"],

@@ -238,7 +238,13 @@ def test_the_baseline_runs_beside_swipebot_or_alone():
 
     def planners(baseline, repeats=1):
         args = argparse.Namespace(
-            suite="random", seeds=2, first_seed=50, perception=["oracle"], baseline=baseline, repeats=repeats
+            suite="random",
+            seeds=2,
+            first_seed=50,
+            corridors=None,
+            perception=["oracle"],
+            baseline=baseline,
+            repeats=repeats,
         )
         return [(r["scenario"], r["baseline"], r["name"]) for r in batch.runs_for(args)]
 
