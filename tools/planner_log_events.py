@@ -6,7 +6,8 @@
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
 unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
 too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
-line-ups with nowhere to go, back-offs while approaching (and stalls short of the object) and the ways in given
+line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs and
+the turns to face away from what the rim touches) and the ways in given
 up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object before its
 first push (push_peek: started, no place to look from, done, given up). The last line counts, per event, the runs
 with it and (in brackets) how many of those failed.
@@ -35,6 +36,7 @@ EVENTS = {
     "no_stand": "cannot line up behind",
     "back_off_refused": "not backing off further",
     "back_off_turn": "in place to back off",
+    "face_away": "to face away from it",
     "approach_back_off": "while approaching",
     "stall_short": " m short of object ",
     "no_way_in_window": "cannot be lined up behind (",

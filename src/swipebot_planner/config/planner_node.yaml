@@ -178,6 +178,10 @@ back_off_turn_max: 1.05         # rad: a back-off refused by one of those turns 
                                 #   nothing new) by the smallest multiple of 15 degrees up to this that frees it, then
                                 #   reverses (random:55, session 22: wedged with a wall beside the rear, every back-off
                                 #   refused until "stuck"); 0 = off
+back_off_face_away: true        # refused at every one of those turns too, the robot turns in place to face away from
+                                #   the obstacle cells within 0.1 m of its rim, then replans (random:97, session 28: the
+                                #   approach's arc pressed the rim into a barrel after every refused back-off, 50-60 s);
+                                #   false = stand still until back_off_timeout
 # Rotate recovery (move_base's rotate_recovery): before a goal aborts "no path", the robot turns once in place, so
 # that the camera sees and classifies what only the LIDAR has marked round it (lethal to the planner until then; a
 # box there is an object the plan may push). Replanning goes on while it turns; a plan found ends the turn. Once per

@@ -522,6 +522,41 @@ bool backOffTurn(const SearchGrid& grid, const Eigen::Vector2d& position, const 
   return false;
 }
 
+bool escapeHeading(const SearchGrid& grid, const Eigen::Vector2d& position, double reach, Eigen::Vector2d* heading)
+{
+  if (grid.raw_cost.empty() || !(reach > 0.0))
+  {
+    return false;
+  }
+  std::vector<double> bearings;  // of the obstacle cells near the rim, seen from the centre
+  forEachCellNear(grid, { position }, reach,
+                  [&](const Cell& c, double d)
+                  {
+                    const Eigen::Vector2d to = grid.cellCenter(c) - position;
+                    if (d < reach && to.norm() > 1e-9 && obstacleAt(grid, c))
+                    {
+                      bearings.push_back(std::atan2(to.y(), to.x()));
+                    }
+                  });
+  if (bearings.empty())
+  {
+    return false;
+  }
+  // The middle of the widest gap between them: the heading the farthest round from every one.
+  std::sort(bearings.begin(), bearings.end());
+  double widest = bearings.front() + 2.0 * M_PI - bearings.back(), middle = bearings.back() + 0.5 * widest;
+  for (size_t k = 1; k < bearings.size(); ++k)
+  {
+    if (bearings[k] - bearings[k - 1] > widest)
+    {
+      widest = bearings[k] - bearings[k - 1];
+      middle = bearings[k - 1] + 0.5 * widest;
+    }
+  }
+  *heading = Eigen::Vector2d(std::cos(middle), std::sin(middle));
+  return true;
+}
+
 bool pushBlocked(const SearchGrid& grid, const std::vector<Eigen::Vector2d>& footprint,
                  const Eigen::Vector2d& direction, double distance, double margin,
                  const std::vector<std::vector<Eigen::Vector2d>>& others)

@@ -136,6 +136,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("back_off_fragile_clearance", n.back_off_fragile_clearance);
   get("back_off_clearance", n.back_off_clearance);
   get("back_off_turn_max", n.back_off_turn_max);
+  get("back_off_face_away", n.back_off_face_away);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
@@ -1534,6 +1535,23 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         // The disc sweeps nothing new as it turns (random:55 and 117: wedged with a wall beside the rear).
         cmd.angular = turnInPlace(turn);
         ROS_WARN_THROTTLE(1.0, "planner: %s: turning %.0f degrees in place to back off", refusal, turn * 180.0 / M_PI);
+      }
+      else if (Eigen::Vector2d away; config_.node.back_off_face_away && escapeHeading(grid_, robot, check.reach, &away))
+      {
+        // Stalled where it stands (random:97: the approach's arc pressed the rim into a barrel, a wall below, every
+        // back-off refused): face away from what the rim touches, in place, so that the next move leads off it.
+        const double error = std::remainder(std::atan2(away.y(), away.x()) - pose.yaw, 2.0 * M_PI);
+        if (std::abs(error) > config_.pursuit.yaw_tolerance)
+        {
+          cmd.angular = turnInPlace(error);
+          ROS_WARN_THROTTLE(1.0,
+                            "planner: %s, not backing off further: turning %.0f degrees in place to face away from it",
+                            refusal, error * 180.0 / M_PI);
+        }
+        else
+        {
+          ROS_WARN_THROTTLE(1.0, "planner: %s, not backing off further (facing away from it)", refusal);
+        }
       }
       else
       {

@@ -199,6 +199,17 @@ bool backOffTurn(const SearchGrid& grid, const Eigen::Vector2d& position, const 
                  double step, double* turn);
 
 /**
+ * The heading (unit, in *heading) the farthest round from the bearing of every obstacle cell (obstacleAt: lethal, or
+ * unknown where blocked) whose centre lies within reach (m) of position: the middle of the widest gap between them,
+ * seen from the robot's centre. Past 90 degrees from each, a move forward leads off all of them. A back-off refused at
+ * every turn leaves the robot where it stalled; turned to this heading in place (the disc sweeps nothing new), it moves
+ * off what it touches (random:97, session 28: stalled against a barrel with a wall below, the approach's arc pressed
+ * the rim into the barrel again after every refused back-off, for 50-60 s). False when no such cell is within reach, or
+ * without raw costs.
+ */
+bool escapeHeading(const SearchGrid& grid, const Eigen::Vector2d& position, double reach, Eigen::Vector2d* heading);
+
+/**
  * True when the footprint, pushed up to distance (m) along direction (unit), runs into an obstacle: a lethal cell of
  * the raw costmap farther than margin from it (as sweepClear) or one of others (other objects' footprints, which
  * the raw costmap does not make lethal when they are movable). A push that stalls without moving such an object is

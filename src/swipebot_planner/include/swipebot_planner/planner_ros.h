@@ -74,6 +74,8 @@ struct NodeParams
                                        //   nearer (reverseBlocked: what the ray behind the centre misses); 0 = off
   double back_off_turn_max = 1.05;     // rad: a refused back-off turns the robot in place up to this far, the smallest
                                        //   turn that frees the reverse (backOffTurn); 0 = off (wait for the timeout)
+  bool back_off_face_away = true;      // refused at every turn too, the robot turns in place to face away from what
+                                       //   its rim touches (escapeHeading) and then replans; false: it waits still
   double push_outcome_distance = 3.0;  // m: a new push is looked ahead this far for a way past the object (0 = off)
   double push_outcome_step = 0.25;     // m between the pushed places looked at
   bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen

@@ -709,6 +709,49 @@ TEST(PathTools, ABackOffRefusedBesideAWallTurnsInPlaceUntilTheReverseLeadsAlongI
   EXPECT_FALSE(backOffTurn(grid, p, heading, {}, check, M_PI / 3.0, 0.0, &turn)) << "no step, no turn";
 }
 
+TEST(PathTools, ABackOffRefusedAtEveryTurnFacesTheRobotAwayFromWhatItsRimTouches)
+{
+  // random:97 (session 28): stopped beside a heavy barrel (up and to the right of it) with the bottom wall below, the
+  // robot faced 117 degrees; the approach's arc (a heading error just under rotate_in_place_angle, radius 0.21 m)
+  // pressed its rim into the barrel, the wheels stalled at the current limit, and every back-off was refused at every
+  // turn, for 50-60 s. Turned in place to the escape heading, a move forward leads off both.
+  CostGrid costs = corridor();
+  const MovableObject barrel = box(8, 2.01, 0.73, 2.5, 1.2, 0.0);  // its corner 0.28 m from the centre, at 41 degrees
+  markLethal(&costs, barrel, 0.0);
+  const SearchGrid grid = buildSearchGrid(costs, {}, {}, SearchGridParams());
+  const Eigen::Vector2d p(1.8, 0.55);  // the bottom wall's lethal row 0.325 m below the centre
+  const Eigen::Vector2d heading(std::cos(117.0 * M_PI / 180.0), std::sin(117.0 * M_PI / 180.0));
+  BackOffCheck check;
+  ASSERT_NE(backOffRefusal(grid, p, heading, {}, check), nullptr) << "reversing down and to the right, into the wall";
+  double turn = 0.0;
+  ASSERT_FALSE(backOffTurn(grid, p, heading, {}, check, M_PI / 3.0, M_PI / 12.0, &turn)) << "no turn frees it";
+  Eigen::Vector2d away;
+  ASSERT_TRUE(escapeHeading(grid, p, check.reach, &away));
+  EXPECT_NEAR(away.norm(), 1.0, 1e-9);
+  const double bearing = std::atan2(away.y(), away.x()) * 180.0 / M_PI;
+  EXPECT_GT(bearing, 135.0) << "past 90 degrees from the barrel's corner (41 degrees)";
+  EXPECT_LT(bearing, 165.0) << "and from the wall's cells below (to 248 degrees)";
+  forEachCellNear(grid, { p }, check.reach,
+                  [&](const Cell& c, double d)
+                  {
+                    if (d < check.reach && obstacleAt(grid, c))
+                    {
+                      EXPECT_LT((grid.cellCenter(c) - p).dot(away), 0.0) << "a move forward leads off every one";
+                    }
+                  });
+  EXPECT_LT(away.dot(heading), std::cos(15.0 * M_PI / 180.0)) << "facing 117 degrees, the arc pressed the barrel";
+  // Beside the wall alone, straight off it.
+  Eigen::Vector2d off_wall;
+  ASSERT_TRUE(escapeHeading(buildSearchGrid(corridor(), {}, {}, SearchGridParams()), p, check.reach, &off_wall));
+  EXPECT_GT(off_wall.y(), 0.99);
+  Eigen::Vector2d none;
+  EXPECT_FALSE(escapeHeading(grid, { 3.5, 1.25 }, check.reach, &none)) << "nothing within reach mid-corridor";
+  EXPECT_FALSE(escapeHeading(grid, p, 0.0, &none)) << "no reach";
+  SearchGrid no_costs = grid;
+  no_costs.raw_cost.clear();
+  EXPECT_FALSE(escapeHeading(no_costs, p, check.reach, &none)) << "nothing known";
+}
+
 TEST(PathTools, ARedirectTakesOnlyASideTheRobotCanStandBehind)
 {
   // random:98 (session 19): pushed onto the goal along the corridor, a box near the bottom wall was redirected up,
