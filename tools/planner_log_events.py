@@ -6,11 +6,11 @@
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
 unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
 too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
-line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs and
-the turns to face away from what the rim touches) and the ways in given
-up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object before its
-first push (push_peek: started, no place to look from, done, given up). The last line counts, per event, the runs
-with it and (in brackets) how many of those failed.
+line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs, the
+turns to face away from what the rim touches and the turns on the spot before an arc that would press it) and the
+ways in given up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object
+before its first push (push_peek: started, no place to look from, done, given up). The last line counts, per event,
+the runs with it and (in brackets) how many of those failed.
 """
 
 import glob
@@ -37,6 +37,7 @@ EVENTS = {
     "back_off_refused": "not backing off further",
     "back_off_turn": "in place to back off",
     "face_away": "to face away from it",
+    "contact_turn": "turning on the spot first",
     "approach_back_off": "while approaching",
     "stall_short": " m short of object ",
     "no_way_in_window": "cannot be lined up behind (",

@@ -182,6 +182,11 @@ back_off_face_away: true        # refused at every one of those turns too, the r
                                 #   the obstacle cells within 0.1 m of its rim, then replans (random:97, session 28: the
                                 #   approach's arc pressed the rim into a barrel after every refused back-off, 50-60 s);
                                 #   false = stand still until back_off_timeout
+contact_turn_clearance: 0.05    # m: not pushing, where a move along the heading (an arc's start) would bring the rim
+                                #   nearer than this to an obstacle cell (and nearer than it is) and one along the line
+                                #   to the lookahead point would not, the robot turns on the spot towards that point
+                                #   first (random:97: an arc of radius 0.21 m pressed the rim into a barrel and the
+                                #   robot stalled); 0 = off
 # Rotate recovery (move_base's rotate_recovery): before a goal aborts "no path", the robot turns once in place, so
 # that the camera sees and classifies what only the LIDAR has marked round it (lethal to the planner until then; a
 # box there is an object the plan may push). Replanning goes on while it turns; a plan found ends the turn. Once per

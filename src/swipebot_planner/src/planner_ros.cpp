@@ -66,6 +66,10 @@ std::string NodeParams::validate() const
     return "push_fragile_clearance, push_fragile_lookahead, push_goal_clearance, back_off_fragile_clearance and "
            "back_off_clearance must be >= 0";
   }
+  if (!(contact_turn_clearance >= 0.0))
+  {
+    return "contact_turn_clearance must be >= 0";
+  }
   if (!(back_off_turn_max >= 0.0) || !(back_off_turn_max <= M_PI_2))
   {
     return "back_off_turn_max must be in [0, pi/2]";
@@ -137,6 +141,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("back_off_clearance", n.back_off_clearance);
   get("back_off_turn_max", n.back_off_turn_max);
   get("back_off_face_away", n.back_off_face_away);
+  get("contact_turn_clearance", n.contact_turn_clearance);
   get("push_outcome_distance", n.push_outcome_distance);
   get("push_outcome_step", n.push_outcome_step);
   get("push_outcome_seen_only", n.push_outcome_seen_only);
@@ -1591,7 +1596,17 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       const auto in_zone = [this, pushed](const Eigen::Vector2d& p)
       { return pushed != 0 && grid_.objectAt(p) == pushed; };
       const double limit = decision_.pushing ? config_.pursuit.push_speed : config_.pursuit.max_linear_speed;
-      const PursuitCommand pc = pursuit_.compute(pose, dt, in_zone, limit, tf2::getYaw(goal_.pose.orientation));
+      // Not while pushing: then the rim presses the object on purpose.
+      const double clearance = decision_.pushing ? 0.0 : config_.node.contact_turn_clearance;
+      const auto presses = [this, &robot, clearance](const Eigen::Vector2d& direction)
+      { return reverseBlocked(grid_, robot, -direction, config_.grid.robot_radius, 0.05, clearance); };
+      const PursuitCommand pc =
+          pursuit_.compute(pose, dt, in_zone, limit, tf2::getYaw(goal_.pose.orientation),
+                           clearance > 0.0 ? std::function<bool(const Eigen::Vector2d&)>(presses) : nullptr);
+      if (pc.contact_turn)
+      {
+        ROS_INFO_THROTTLE(2.0, "planner: turning on the spot first: the arc would press the rim into what it touches");
+      }
       cmd = pc.cmd;
       lookahead = pc.lookahead;
       has_lookahead = true;

@@ -7,6 +7,8 @@ namespace swipebot_planner
 {
 namespace
 {
+constexpr double kContactTurnAngle = 0.1;  // rad: a heading error below this arcs on (compute's presses)
+
 double wrapAngle(double a)
 {
   return std::atan2(std::sin(a), std::cos(a));
@@ -88,7 +90,7 @@ Eigen::Vector2d PurePursuit::pointAtDistance(size_t from, const Eigen::Vector2d&
 
 PursuitCommand PurePursuit::compute(const Pose2D& pose, double dt,
                                     const std::function<bool(const Eigen::Vector2d&)>& in_push_zone, double speed_limit,
-                                    double goal_yaw)
+                                    double goal_yaw, const std::function<bool(const Eigen::Vector2d&)>& presses)
 {
   PursuitCommand out;
   const double step = std::max(dt, 0.0);
@@ -130,7 +132,15 @@ PursuitCommand PurePursuit::compute(const Pose2D& pose, double dt,
       const double l2 = std::max(lx * lx + ly * ly, 1e-9);
       out.curvature = 2.0 * ly / l2;
       const double heading_error = std::atan2(ly, lx);
-      if (std::abs(heading_error) > params_.rotate_in_place_angle)
+      const auto arc_presses = [&]
+      {
+        // The arc sets off along the heading, the line to the lookahead point heading_error off it (below
+        // kContactTurnAngle the two are all but one).
+        return presses && std::abs(heading_error) > kContactTurnAngle &&
+               presses(Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw))) && !presses(rel.normalized());
+      };
+      out.contact_turn = std::abs(heading_error) <= params_.rotate_in_place_angle && arc_presses();
+      if (std::abs(heading_error) > params_.rotate_in_place_angle || out.contact_turn)
       {
         out.rotating_in_place = true;
         target.angular =

@@ -70,19 +70,23 @@ struct NodeParams
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
   double back_off_fragile_clearance = 0.1;  // m: a back-off stops before the robot's disc comes this near a fragile
                                             //   object (and nearer than it is); 0 = off
-  double back_off_clearance = 0.05;    // m: nor nearer than this to an obstacle cell behind the disc's centre that gets
-                                       //   nearer (reverseBlocked: what the ray behind the centre misses); 0 = off
-  double back_off_turn_max = 1.05;     // rad: a refused back-off turns the robot in place up to this far, the smallest
-                                       //   turn that frees the reverse (backOffTurn); 0 = off (wait for the timeout)
-  bool back_off_face_away = true;      // refused at every turn too, the robot turns in place to face away from what
-                                       //   its rim touches (escapeHeading) and then replans; false: it waits still
-  double push_outcome_distance = 3.0;  // m: a new push is looked ahead this far for a way past the object (0 = off)
-  double push_outcome_step = 0.25;     // m between the pushed places looked at
-  bool push_outcome_seen_only = true;  // the look-ahead counts only ways through space the costmap has seen
-                                       //   (unknown cells blocked; none looked for while the goal is unseen)
-  bool push_outcome_unveil = false;    // ... except what tracked objects hide and the goal's neighbourhood
-  bool push_outcome_frontier = false;  // while the goal is unseen: look ahead (what tracked objects hide free) to
-                                       //   where the plan leaves the seen space instead of pushing as planned
+  double back_off_clearance = 0.05;  // m: nor nearer than this to an obstacle cell behind the disc's centre that gets
+                                     //   nearer (reverseBlocked: what the ray behind the centre misses); 0 = off
+  double back_off_turn_max = 1.05;   // rad: a refused back-off turns the robot in place up to this far, the smallest
+                                     //   turn that frees the reverse (backOffTurn); 0 = off (wait for the timeout)
+  bool back_off_face_away = true;    // refused at every turn too, the robot turns in place to face away from what
+                                     //   its rim touches (escapeHeading) and then replans; false: it waits still
+  double contact_turn_clearance = 0.05;  // m: a move along the heading bringing the rim nearer than this to an
+                                         //   obstacle cell that gets nearer, where one along the line to the lookahead
+                                         //   point does not, turns the robot on the spot first (PurePursuit::compute's
+                                         //   presses); 0 = off
+  double push_outcome_distance = 3.0;    // m: a new push is looked ahead this far for a way past the object (0 = off)
+  double push_outcome_step = 0.25;       // m between the pushed places looked at
+  bool push_outcome_seen_only = true;    // the look-ahead counts only ways through space the costmap has seen
+                                         //   (unknown cells blocked; none looked for while the goal is unseen)
+  bool push_outcome_unveil = false;      // ... except what tracked objects hide and the goal's neighbourhood
+  bool push_outcome_frontier = false;    // while the goal is unseen: look ahead (what tracked objects hide free) to
+                                         //   where the plan leaves the seen space instead of pushing as planned
   double push_outcome_frontier_min = 0.5;     // m of plan past the object's zone that must be seen to look ahead so
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)

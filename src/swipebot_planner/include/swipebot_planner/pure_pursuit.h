@@ -52,7 +52,8 @@ struct PursuitCommand
   size_t nearest = 0;                     // index of the path point nearest the robot
   bool rotating_in_place = false;
   bool goal_reached = false;
-  bool pushing = false;  // the push speed limit applied
+  bool pushing = false;       // the push speed limit applied
+  bool contact_turn = false;  // turning on the spot because the arc would press what the robot touches (presses)
 };
 
 /**
@@ -69,10 +70,15 @@ public:
   void reset();
   /**
    * One control step. dt (s) since the previous step bounds the acceleration; in_push_zone (optional) says
-   * whether a map point lies in the zone of the object being pushed; speed_limit caps |v| (m/s).
+   * whether a map point lies in the zone of the object being pushed; speed_limit caps |v| (m/s). presses (optional)
+   * says whether a short move of the robot along a direction (unit, map frame) would press its disc into an obstacle
+   * it touches: where a move along the heading (the arc's start) would and one along the straight line to the
+   * lookahead point would not, the robot turns on the spot towards that point first (random:97: an arc of radius
+   * 0.21 m, the heading error just under rotate_in_place_angle, pressed the rim into a barrel, and the robot stalled).
    */
   PursuitCommand compute(const Pose2D& pose, double dt, const std::function<bool(const Eigen::Vector2d&)>& in_push_zone,
-                         double speed_limit, double goal_yaw = 0.0);
+                         double speed_limit, double goal_yaw = 0.0,
+                         const std::function<bool(const Eigen::Vector2d&)>& presses = {});
   const Path& path() const
   {
     return path_;

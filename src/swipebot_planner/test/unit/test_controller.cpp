@@ -72,6 +72,56 @@ TEST(PurePursuit, RotatesInPlaceWhenThePathIsBehind)
   EXPECT_NEAR(std::abs(cmd.cmd.angular), pp.params().max_angular_speed, 1e-9);
 }
 
+TEST(PurePursuit, AnArcThatPressesWhatTheRobotTouchesTurnsOnTheSpotFirst)
+{
+  // random:97 (session 28): facing 117 degrees, a barrel touching the rim at 41 degrees, the path turning left to a
+  // lookahead point at 163 degrees: a heading error of 46 degrees, just under rotate_in_place_angle. The arc (radius
+  // 0.21 m) starts along the heading, 76 degrees off the barrel's bearing, and pressed the rim into it: the robot
+  // stalled, the right wheel at its current limit. Turned on the spot first, the line to that point leads off it.
+  const double deg = M_PI / 180.0;
+  const Eigen::Vector2d robot(1.78, -0.79), to_barrel(std::cos(41.0 * deg), std::sin(41.0 * deg));
+  const Eigen::Vector2d to_point(std::cos(163.0 * deg), std::sin(163.0 * deg));
+  const Path path = { robot, robot + 0.1 * to_point, robot + 0.3 * to_point, robot + 1.0 * to_point };
+  const Pose2D pose{ robot.x(), robot.y(), 117.5 * deg };
+  const auto presses_barrel = [&](const Eigen::Vector2d& direction) { return direction.dot(to_barrel) > 0.0; };
+  PurePursuit free_arc, turned;
+  free_arc.setPath(path);
+  turned.setPath(path);
+  PursuitCommand arc, turn;
+  for (int i = 0; i < 20; ++i)
+  {
+    arc = free_arc.compute(pose, 0.05, nullptr, 1e9);
+    turn = turned.compute(pose, 0.05, nullptr, 1e9, 0.0, presses_barrel);
+  }
+  EXPECT_FALSE(arc.rotating_in_place) << "control: under rotate_in_place_angle the robot arcs";
+  EXPECT_GT(arc.cmd.linear, 0.1);
+  EXPECT_LT(1.0 / arc.curvature, 0.25) << "a tight arc, setting off along the heading";
+  EXPECT_TRUE(turn.rotating_in_place);
+  EXPECT_TRUE(turn.contact_turn);
+  EXPECT_FALSE(arc.contact_turn);
+  EXPECT_DOUBLE_EQ(turn.cmd.linear, 0.0);
+  EXPECT_GT(turn.cmd.angular, 0.0) << "left, towards the lookahead point";
+  // Where the line to the lookahead point presses too (the plan's own way leads there), the arc is left alone.
+  PurePursuit both;
+  both.setPath(path);
+  PursuitCommand on;
+  for (int i = 0; i < 20; ++i)
+  {
+    on = both.compute(pose, 0.05, nullptr, 1e9, 0.0, [](const Eigen::Vector2d&) { return true; });
+  }
+  EXPECT_FALSE(on.rotating_in_place);
+  EXPECT_GT(on.cmd.linear, 0.1);
+  // Nearly on the line (a heading error under 0.1 rad), the robot arcs on.
+  PurePursuit aligned;
+  aligned.setPath(path);
+  for (int i = 0; i < 20; ++i)
+  {
+    on = aligned.compute(Pose2D{ robot.x(), robot.y(), 160.0 * deg }, 0.05, nullptr, 1e9, 0.0,
+                         [&](const Eigen::Vector2d& direction) { return direction.dot(to_point) < 0.9999; });
+  }
+  EXPECT_FALSE(on.rotating_in_place);
+}
+
 TEST(PurePursuit, PushSpeedGoalApproachAndAccelerationLimits)
 {
   PurePursuit pp;
