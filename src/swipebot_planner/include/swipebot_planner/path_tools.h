@@ -201,11 +201,11 @@ bool backOffTurn(const SearchGrid& grid, const Eigen::Vector2d& position, const 
 /**
  * The heading (unit, in *heading) the farthest round from the bearing of every obstacle cell (obstacleAt: lethal, or
  * unknown where blocked) whose centre lies within reach (m) of position: the middle of the widest gap between them,
- * seen from the robot's centre. Past 90 degrees from each, a move forward leads off all of them. A back-off refused at
- * every turn leaves the robot where it stalled; turned to this heading in place (the disc sweeps nothing new), it moves
- * off what it touches (random:97, session 28: stalled against a barrel with a wall below, the approach's arc pressed
- * the rim into the barrel again after every refused back-off, for 50-60 s). False when no such cell is within reach, or
- * without raw costs.
+ * seen from the robot's centre. Where that gap is wider than 180 degrees, the heading lies more than 90 degrees from
+ * each, and a move forward leads off all of them. A back-off refused at every turn leaves the robot where it stalled;
+ * turned to this heading in place (the disc sweeps nothing new), it moves off what it touches (random:97, sessions
+ * 28-29: stalled against a barrel with a wall below, the approach's arc pressed the rim into the barrel again after
+ * every refused back-off, for 50-60 s). False when no such cell is within reach, or without raw costs.
  */
 bool escapeHeading(const SearchGrid& grid, const Eigen::Vector2d& position, double reach, Eigen::Vector2d* heading);
 
