@@ -16,6 +16,12 @@ namespace swipebot_planner
 namespace
 {
 constexpr double kBackOffTurnStep = M_PI / 12.0;  // rad between the turns a refused back-off looks at (backOffTurn)
+
+/** The turn (rad, in (-pi, pi]) from yaw to the bearing of direction. */
+double turnTo(const Eigen::Vector2d& direction, double yaw)
+{
+  return std::remainder(std::atan2(direction.y(), direction.x()) - yaw, 2.0 * M_PI);
+}
 }  // namespace
 
 std::string NodeParams::validate() const
@@ -1545,7 +1551,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       {
         // Stalled where it stands (random:97: the approach's arc pressed the rim into a barrel, a wall below, every
         // back-off refused): face away from what the rim touches, in place, so that the next move leads off it.
-        const double error = std::remainder(std::atan2(away.y(), away.x()) - pose.yaw, 2.0 * M_PI);
+        const double error = turnTo(away, pose.yaw);
         if (std::abs(error) > config_.pursuit.yaw_tolerance)
         {
           cmd.angular = turnInPlace(error);
@@ -1572,7 +1578,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     // At the place to look from: face along the push, in place (the disc sweeps nothing new), then plan afresh.
     const Eigen::Vector2d to = peek_->look - robot;
-    const double error = std::remainder(std::atan2(to.y(), to.x()) - pose.yaw, 2.0 * M_PI);
+    const double error = turnTo(to, pose.yaw);
     if (std::abs(error) > config_.pursuit.yaw_tolerance)
     {
       cmd.angular = turnInPlace(error);
@@ -1598,6 +1604,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       const double limit = decision_.pushing ? config_.pursuit.push_speed : config_.pursuit.max_linear_speed;
       // Not while pushing: then the rim presses the object on purpose.
       const double clearance = decision_.pushing ? 0.0 : config_.node.contact_turn_clearance;
+      // reverseBlocked against -direction: the obstacle cells ahead along direction, as the disc moves 0.05 m along it.
       const auto presses = [this, &robot, clearance](const Eigen::Vector2d& direction)
       { return reverseBlocked(grid_, robot, -direction, config_.grid.robot_radius, 0.05, clearance); };
       const PursuitCommand pc =

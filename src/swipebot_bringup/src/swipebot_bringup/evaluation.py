@@ -314,6 +314,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
     for (scenario, perception, baseline), items in sorted(groups.items()):
         ok = [r for r in items if r.success]
         solvable = [r for r in items if r.solvable]
+        reached_solvable = sum(1 for r in solvable if r.success)
         roomy = [r for r in items if r.solvable and r.clearance_m is not None and r.clearance_m >= MIN_CLEARANCE_M]
         pushable = [r for r in items if r.push_solvable]
         times = [r.time_to_goal_s for r in ok if r.time_to_goal_s is not None]
@@ -326,9 +327,9 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "runs": len(items),
                 "success_rate": len(ok) / len(items),
                 "solvable_runs": len(solvable),
-                "success_ci_solvable": wilson_interval(sum(1 for r in solvable if r.success), len(solvable)),
+                "success_ci_solvable": wilson_interval(reached_solvable, len(solvable)),
                 "repeats": repeat_consistency(items),
-                "success_rate_solvable": (sum(1 for r in solvable if r.success) / len(solvable) if solvable else None),
+                "success_rate_solvable": reached_solvable / len(solvable) if solvable else None,
                 "push_solvable_runs": len(pushable),
                 "success_rate_push_solvable": (
                     sum(1 for r in pushable if r.success) / len(pushable) if pushable else None
