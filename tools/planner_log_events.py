@@ -4,7 +4,8 @@
     python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder
 
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
-unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides,
+unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides (and
+the ways round through another object tried instead of a push as planned: kept, or ended),
 too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
 line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs, the
 turns to face away from what the rim touches and the turns on the spot before an arc that would press it) and the
@@ -24,6 +25,10 @@ EVENTS = {
     "unseen_goal": "the goal is in unseen space",
     "other_face": "leaves no way past it; pushing it",
     "go_round": "going round it",
+    "other_route": "trying that way",
+    "other_route_kept": "can be got past (",
+    "other_route_either": ") either: pushing object",
+    "other_route_unopened": "was not found open",
     "too_heavy": " too heavy: ",
     "jammed": "jammed after moving",
     "wedged": "wedged",

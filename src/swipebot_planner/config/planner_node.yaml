@@ -90,6 +90,9 @@ push_outcome_other_faces: true  # then pushes onto the faces not looked at yet, 
                                 #   push sideways, towards a wall, that opens the gap beside the object (random:62: a
                                 #   box pushed 0.3 m towards the wall, push_solvable's witness; the faces tried before
                                 #   all drove it on into the gap ahead)
+push_outcome_other_route: true  # when no push opens a way and every way round the object pushes another one, that way
+                                #   is tried instead of pushing as planned: set aside, kept if the look-ahead then finds
+                                #   a push of the object it leads through that opens a way, else pushed as planned
 push_peek: true                 # while the goal is unseen, before the first push of an object drive to a place beside
                                 #   its front face (push-free) and face along the push: what the object hides from
                                 #   behind it (the gap it would be driven into, a vase) comes into view first

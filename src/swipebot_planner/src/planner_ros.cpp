@@ -156,6 +156,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
+  get("push_outcome_other_route", n.push_outcome_other_route);
   get("push_peek", n.push_peek);
   get("push_peek_clearance", n.push_peek_clearance);
   get("push_peek_max_distance", n.push_peek_max_distance);
@@ -410,6 +411,7 @@ void PlannerRos::goalCallback()
   set_aside_.clear();
   way_opens_.clear();
   outcome_released_.clear();
+  other_route_ = 0;
   latched_since_.clear();
   line_ups_.reset();
   lined_up_.clear();
@@ -621,7 +623,15 @@ bool PlannerRos::replan(const Pose2D& pose, const ros::Time& now)
   if (config_.node.align_push)
   {
     const size_t set_aside = set_aside_.size();
+    const uint32_t trial = other_route_;
     alignPush(start);
+    if (trial != 0 && other_route_ == trial)
+    {
+      // The plan round the object set aside on trial (push_outcome_other_route) brought no look-ahead of the next
+      // push that opens a way: the object is pushed as planned after all.
+      ROS_INFO("planner: the way round object %u was not found open: pushing it as planned", trial);
+      endOtherRoute();
+    }
     if (set_aside_.size() != set_aside)  // no push of the next object opens a way past it: plan round it
     {
       rebuildGrid();
@@ -852,12 +862,18 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
     return;
   }
   const MovableObject movable = fromMsg(*object);
-  if (push_dirs_.count(id) == 0)
+  // An object the way round the one set aside on trial pushes (push_outcome_other_route) is looked at again even when
+  // its push was decided before (then while the goal was unseen, as planned).
+  const bool again = other_route_ != 0 && push_dirs_.count(id) != 0;
+  if (push_dirs_.count(id) == 0 || again)
   {
-    Eigen::Vector2d direction;
-    if (!pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction, n.push_sweep_distance,
-                       config_.grid.footprint_margin, jams_.jammed(id)) ||
-        startPeek(id, movable, direction, robot) || !pushOpensWay(id, robot, &direction))
+    Eigen::Vector2d direction = again ? push_dirs_[id] : Eigen::Vector2d::Zero();
+    const bool decided = again
+                             ? pushOpensWay(id, robot, &direction)
+                             : pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction,
+                                             n.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)) &&
+                                   !startPeek(id, movable, direction, robot) && pushOpensWay(id, robot, &direction);
+    if (!decided)
     {
       return;
     }
@@ -1002,6 +1018,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
         jams_.avoid(id, *direction);
         *direction = candidate;
       }
+      otherRouteFound(id, "a push of it opens a way");
       return true;
     }
     char text[96];
@@ -1068,9 +1085,38 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
         id, target.x(), target.y(), tried.c_str(), ms);
     return true;  // a verdict on the way to where the plan leaves the seen space neither sets it aside nor releases it
   }
-  if (wayAround(view, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
+  std::vector<uint32_t> pushed;  // by the cheapest way round it
+  if (wayAround(view, id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true, &pushed))
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
+    otherRouteFound(id, "it has a way round that pushes nothing");
+    set_aside_.insert(id);
+    grid_dirty_ = true;
+    force_replan_ = true;
+    return false;
+  }
+  if (other_route_ != 0 && other_route_ != id)
+  {
+    // The way round the object set aside on trial leads through this one, whose pushes open no way either: the
+    // object on trial is pushed as planned after all.
+    ROS_INFO(
+        "planner: no push of object %u, on the way round object %u, opens a way past it (%s) either: pushing object %u "
+        "as planned (%.0f ms)",
+        id, other_route_, tried.c_str(), other_route_, ms);
+    endOtherRoute();
+    return false;
+  }
+  pushed.erase(std::remove(pushed.begin(), pushed.end(), id), pushed.end());
+  if (n.push_outcome_other_route && other_route_ == 0 && !pushed.empty())
+  {
+    // Every way round pushes another object. Pushing this one as planned, where no push of it opens a way, drives it
+    // into what closes its way (random:68: a trolley pushed with 0-0.25 m of room, jammed, then found too heavy):
+    // try the way round through the next object, kept if the look-ahead finds a push of that one that opens a way.
+    ROS_INFO(
+        "planner: no push of object %u opens a way past it (%s); its way round pushes object %u: trying that way (%.0f "
+        "ms)",
+        id, tried.c_str(), pushed.front(), ms);
+    other_route_ = id;
     set_aside_.insert(id);
     grid_dirty_ = true;
     force_replan_ = true;
@@ -1082,6 +1128,25 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       id, tried.c_str(), ms);
   outcome_released_.insert(id);
   return true;
+}
+
+void PlannerRos::otherRouteFound(uint32_t id, const char* why)
+{
+  if (other_route_ != 0 && other_route_ != id)
+  {
+    ROS_INFO("planner: object %u, on the way round object %u, can be got past (%s): going round object %u", id,
+             other_route_, why, other_route_);
+    other_route_ = 0;  // stays set aside, as any object no push of which opens a way
+  }
+}
+
+void PlannerRos::endOtherRoute()
+{
+  set_aside_.erase(other_route_);
+  outcome_released_.insert(other_route_);
+  other_route_ = 0;
+  grid_dirty_ = true;
+  force_replan_ = true;
 }
 
 bool PlannerRos::pushedOntoGoal(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& heading) const
@@ -1219,6 +1284,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
                set_aside_.size());
       outcome_released_.insert(set_aside_.begin(), set_aside_.end());
       set_aside_.clear();
+      other_route_ = 0;
       rebuildGrid();
       replan(pose, now);
     }

@@ -351,8 +351,12 @@ std::vector<Eigen::Vector2d> offFaceDirections(const Eigen::Vector2d& crossing, 
 }
 
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner, double clearance, bool without_pushing)
+               AStarPlanner* planner, double clearance, bool without_pushing, std::vector<uint32_t>* pushed)
 {
+  if (pushed)
+  {
+    pushed->clear();
+  }
   if (!world.find(id))
   {
     return false;
@@ -360,6 +364,10 @@ bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& s
   // without_pushing: the way the planner would then take is its cheapest plan, which must enter no other object's
   // zone (a detour that exists but costs more than pushing another object is not the way it takes).
   const PlanResult result = freshPlan(world.withObjectBlocked(id, clearance), start, goal, planner);
+  if (pushed && result.status == PlanStatus::kSuccess)
+  {
+    *pushed = result.objects;
+  }
   return without_pushing ? pushesNothingElse(result, id) : result.status == PlanStatus::kSuccess;
 }
 

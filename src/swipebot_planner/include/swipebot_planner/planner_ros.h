@@ -92,6 +92,8 @@ struct NodeParams
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
                                          //   whose pre-push pose is free
+  bool push_outcome_other_route = true;  // when no push opens a way and every way round pushes another object: go
+                                         //   round through the first of them if a push of it opens a way
   bool push_peek = true;                 // while the goal is unseen, look past an object from beside its front face
                                          //   before its first push (peekViews): what it hides comes into view first
   double push_peek_clearance = 0.15;     // m: the robot's rim off the object's side there
@@ -197,6 +199,11 @@ private:
    * pushes nothing else, and a verdict neither sets the object aside nor releases it.
    */
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
+  /** The look-ahead of object id found a way past it (why, for the log): an object set aside on trial, whose way round
+   *  leads through id (push_outcome_other_route), stays set aside. */
+  void otherRouteFound(uint32_t id, const char* why);
+  /** The object set aside on trial is pushed as planned after all (released; the next replan plans through it). */
+  void endOtherRoute();
   /**
    * Before the first push of movable (id) along direction, with the goal in unseen space and the robot at robot: a
    * drive to the nearer of the places beside its front face (peekViews) that the robot reaches within
@@ -255,8 +262,10 @@ private:
     Eigen::Vector2d target;     // to the goal, or (push_outcome_frontier) to where the plan left the seen space ...
     bool unveiled = false;      // ... looked at with what tracked objects hide counted as seen
   };
-  std::map<uint32_t, WayOpens> way_opens_;         // the current push of each object, as looked ahead
-  std::set<uint32_t> outcome_released_;            // pushed as planned (no way round): not looked at again
+  std::map<uint32_t, WayOpens> way_opens_;  // the current push of each object, as looked ahead
+  std::set<uint32_t> outcome_released_;     // pushed as planned (no way round): not looked at again
+  uint32_t other_route_ = 0;  // set aside on trial (push_outcome_other_route): kept if the next replan's look-ahead
+                              //   finds a way past the object its way round pushes first, else pushed as planned
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal
   std::map<uint32_t, Eigen::Vector2d> onto_goal_;  // a push onto the goal that could not be redirected: carry on
   struct LatchedSince

@@ -82,9 +82,11 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
 
 /** True when the robot has a path from start to goal with object id blocked where it stands (withObjectBlocked: a
  *  way round it as the planner sees it once it is set aside); without_pushing: the cheapest such path pushes no
- *  other object (enters no zone). */
+ *  other object (enters no zone). pushed, when given, receives the objects that cheapest path pushes, in the order it
+ *  reaches them (empty when there is none, or it pushes nothing). */
 bool wayAround(const PlanningWorld& world, uint32_t id, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-               AStarPlanner* planner, double clearance = 0.1, bool without_pushing = false);
+               AStarPlanner* planner, double clearance = 0.1, bool without_pushing = false,
+               std::vector<uint32_t>* pushed = nullptr);
 
 /**
  * The pushes off an object's faces that the look-ahead tries once no push onto a face opens a way (random:54,

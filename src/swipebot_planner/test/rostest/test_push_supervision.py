@@ -12,7 +12,10 @@ reached), "wall_to_wall" (no detour: the verdict leaves no path, is withdrawn on
 again, found too heavy again, and the goal aborts "no path" with the robot stopped), "goal_in_box", or
 "unseen" (the detour's box with everything past its front face unknown, the goal in it: before pushing
 the box the planner drives to the place beside its front face to look past it, push_peek, and from
-there takes the way round, never pushing it).
+there takes the way round, never pushing it), or "two_lanes" (an inner wall splits the corridor into two
+lanes; the cheap box 7 fills the lower one wall to wall with a block right ahead of it, so no push of it
+opens a way, and a dear box 8 fills the upper one, open ahead: the planner goes round box 7 through box 8,
+push_outcome_other_route, and lines up behind box 8 first).
 """
 
 import math
@@ -37,22 +40,39 @@ BOXES = {
     "wall_to_wall": (2.5, 0.2, 3.0, 2.8),
     "goal_in_box": (2.5, 0.2, 3.0, 2.8),
     "unseen": (2.5, 0.2, 3.0, 1.9),
+    "two_lanes": (2.6, 0.2, 3.0, 1.4),
 }
+# two_lanes: the inner wall and the block ahead of box 7 (x0, y0, x1, y1, lethal), and box 8 with its push cost (s).
+WALLS = {"two_lanes": [(1.8, 1.4, 4.2, 1.6), (3.0, 0.2, 3.6, 0.7)]}
+SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
 UNSEEN_FROM = {"unseen": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown cells (-1)
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
-GOALS = {"goal_in_box": (2.9, 1.0)}  # in the box's far half: lethal once the box is found too heavy
+GOALS = {
+    "goal_in_box": (2.9, 1.0),
+    "two_lanes": (5.2, 1.0),
+}  # in the box's far half: lethal once the box is found too heavy
 GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
 LIMIT = 8.0
 
 
-def box_distance(x, y):
-    dx = max(BOX[0] - x, 0.0, x - BOX[2])
-    dy = max(BOX[1] - y, 0.0, y - BOX[3])
+def rect_distance(rect, x, y):
+    dx = max(rect[0] - x, 0.0, x - rect[2])
+    dy = max(rect[1] - y, 0.0, y - rect[3])
     return math.hypot(dx, dy)
 
 
-def make_grid(box_lethal, unseen_from=None):
+def box_distance(x, y):
+    return rect_distance(BOX, x, y)
+
+
+def boxes_distance(scenario, x, y):
+    """Distance to the nearest box (box 7, and in two_lanes box 8)."""
+    second = SECOND_BOX.get(scenario)
+    return min(box_distance(x, y), rect_distance(second[0], x, y) if second else math.inf)
+
+
+def make_grid(box_lethal, unseen_from=None, scenario=None):
     grid = OccupancyGrid()
     grid.header.frame_id = "map"
     grid.info.resolution = RES
@@ -64,7 +84,9 @@ def make_grid(box_lethal, unseen_from=None):
         for i in range(W):
             x, y = (i + 0.5) * RES, (j + 0.5) * RES
             wall = min(y, 3.0 - y, x, 6.0 - x) - 0.2  # distance to the wall band
-            d = box_distance(x, y)
+            for rect in WALLS.get(scenario, []):
+                wall = min(wall, rect_distance(rect, x, y) if rect_distance(rect, x, y) > 0.0 else -1.0)
+            d = boxes_distance(scenario, x, y)
             obstacle = min(wall, d) if box_lethal else wall
             if unseen_from is not None and x > unseen_from and wall > 0.0:
                 v = -1
@@ -96,10 +118,11 @@ class TestPushSupervision(unittest.TestCase):
         cls.cmd = Twist()
         cls.feedback = []
         cls.modes = []
+        cls.targets = []  # the objects approached or pushed (NavigationState.pushed_object_id), in order
         cls.heavy = False
         cls.max_y = 0.0
         cls.path = []  # the robot's positions, every 0.1 m
-        cls.grid = make_grid(False, UNSEEN_FROM.get(cls.scenario))
+        cls.grid = make_grid(False, UNSEEN_FROM.get(cls.scenario), cls.scenario)
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -113,25 +136,33 @@ class TestPushSupervision(unittest.TestCase):
         cls.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         assert cls.client.wait_for_server(rospy.Duration(30.0)), "move_base action server did not come up"
 
-    @classmethod
-    def objects(cls):
+    @staticmethod
+    def box(object_id, rect, push_cost, state):
         box = SemanticObject()
-        box.id = 7
+        box.id = object_id
         box.class_id = 1
         box.class_name = "box"
         box.footprint.points = [
-            Point32(x=BOX[0], y=BOX[1]),
-            Point32(x=BOX[2], y=BOX[1]),
-            Point32(x=BOX[2], y=BOX[3]),
-            Point32(x=BOX[0], y=BOX[3]),
+            Point32(x=rect[0], y=rect[1]),
+            Point32(x=rect[2], y=rect[1]),
+            Point32(x=rect[2], y=rect[3]),
+            Point32(x=rect[0], y=rect[3]),
         ]
-        box.centroid.x, box.centroid.y = (BOX[0] + BOX[2]) / 2, (BOX[1] + BOX[3]) / 2
-        box.push_cost = 1.0
-        box.state = SemanticObject.STATE_TOO_HEAVY if cls.heavy else SemanticObject.STATE_MOVABLE
+        box.centroid.x, box.centroid.y = (rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2
+        box.push_cost = push_cost
+        box.state = state
+        return box
+
+    @classmethod
+    def objects(cls):
         msg = SemanticObjectArray()
         msg.header.frame_id = "map"
         msg.header.stamp = rospy.Time.now()
-        msg.objects = [box]
+        state = SemanticObject.STATE_TOO_HEAVY if cls.heavy else SemanticObject.STATE_MOVABLE
+        msg.objects = [cls.box(7, BOX, 1.0, state)]
+        second = SECOND_BOX.get(cls.scenario)
+        if second:
+            msg.objects.append(cls.box(8, second[0], second[1], SemanticObject.STATE_MOVABLE))
         return msg
 
     @classmethod
@@ -150,7 +181,8 @@ class TestPushSupervision(unittest.TestCase):
             nx = cls.x + v * dt * math.cos(nyaw)
             ny = cls.y + v * dt * math.sin(nyaw)
             # The box does not move: the robot stops where it would press further into it.
-            pressing = box_distance(nx, ny) < ROBOT_RADIUS and box_distance(nx, ny) < box_distance(cls.x, cls.y)
+            near = boxes_distance(cls.scenario, nx, ny)
+            pressing = near < ROBOT_RADIUS and near < boxes_distance(cls.scenario, cls.x, cls.y)
             if not pressing:
                 cls.x, cls.y = nx, ny
             cls.yaw = nyaw
@@ -191,13 +223,15 @@ class TestPushSupervision(unittest.TestCase):
             cls.feedback.append(msg)
             if msg.object_id == 7 and msg.state in (SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE):
                 cls.heavy = msg.state == SemanticObject.STATE_TOO_HEAVY  # the costmap's answer: lethal, or not
-                cls.grid = make_grid(cls.heavy, UNSEEN_FROM.get(cls.scenario))
+                cls.grid = make_grid(cls.heavy, UNSEEN_FROM.get(cls.scenario), cls.scenario)
 
     @classmethod
     def on_state(cls, msg):
         with cls.lock:
             if not cls.modes or cls.modes[-1] != msg.mode_name:
                 cls.modes.append(msg.mode_name)
+            if msg.pushed_object_id >= 0 and (not cls.targets or cls.targets[-1] != msg.pushed_object_id):
+                cls.targets.append(msg.pushed_object_id)
 
     def send_goal(self):
         goal = MoveBaseGoal()
@@ -230,6 +264,28 @@ class TestPushSupervision(unittest.TestCase):
         self.assertLess(nearest, 0.2, "never at (%.2f, %.2f) to look past the box: %s" % (look_from + (where,)))
         self.assertEqual(feedback, [], "the box was pushed: " + where)
         self.assertNotIn("pushing", modes)
+
+    def test_a_box_no_push_of_which_opens_a_way_is_gone_round_through_the_next(self):
+        if self.scenario != "two_lanes":
+            self.skipTest("scenario " + self.scenario)
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = "map"
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = GOAL
+        goal.target_pose.pose.orientation.w = 1.0
+        self.client.send_goal(goal)
+        deadline = rospy.Time.now() + rospy.Duration(30.0)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                targets, modes = list(self.targets), list(self.modes)
+            if targets:
+                break
+            rospy.sleep(0.05)
+        self.client.cancel_goal()
+        with self.lock:
+            where = "robot at (%.2f, %.2f), modes %s, objects %s" % (self.x, self.y, modes, targets)
+        self.assertTrue(targets, "no object approached within 30 s: " + where)
+        self.assertEqual(targets[0], 8, "box 7 (no push of it opens a way) approached before box 8: " + where)
 
     def test_heavy_box_is_reported_and_avoided(self):
         if self.scenario != "detour":

@@ -121,13 +121,16 @@ TEST(PushOutcome, AWayRoundThroughAnotherObjectIsNoWayWithoutPushing)
   world.movable.push_back(above);
   AStarPlanner planner{ AStarParams() };
   EXPECT_TRUE(wayAround(world, 1, kRobot, kGoal, &planner)) << "pushing the second box is a way";
-  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner, 0.1, true));
+  std::vector<uint32_t> pushed = { 9 };
+  EXPECT_FALSE(wayAround(world, 1, kRobot, kGoal, &planner, 0.1, true, &pushed));
+  EXPECT_EQ(pushed, std::vector<uint32_t>{ 2 }) << "the way round the first box pushes the second";
   // A second box lower down, the way over it 0.9 m wide: the cheapest way round pushes nothing.
   PlanningWorld open = lane(false, b);
   const MovableObject low = box(2, 4.6, 1.3, 5.2, 1.4, 3.0);
   markLethal(&open.costs, low, 0.25);
   open.movable.push_back(low);
-  EXPECT_TRUE(wayAround(open, 1, kRobot, kGoal, &planner, 0.1, true));
+  EXPECT_TRUE(wayAround(open, 1, kRobot, kGoal, &planner, 0.1, true, &pushed));
+  EXPECT_TRUE(pushed.empty()) << "round both boxes";
   // A push of the first box opens a way at once -- through the second; alone, only once it is out from under it.
   const PushOutcome through = pushOutcome(world, 1, kAlong, kRobot, kGoal, &planner);
   ASSERT_TRUE(through.clears());
