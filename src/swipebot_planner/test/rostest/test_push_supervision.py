@@ -233,13 +233,16 @@ class TestPushSupervision(unittest.TestCase):
             if msg.pushed_object_id >= 0 and (not cls.targets or cls.targets[-1] != msg.pushed_object_id):
                 cls.targets.append(msg.pushed_object_id)
 
-    def send_goal(self):
+    def start_goal(self):
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = "map"
         goal.target_pose.header.stamp = rospy.Time.now()
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = GOAL
         goal.target_pose.pose.orientation.w = 1.0
         self.client.send_goal(goal)
+
+    def send_goal(self):
+        self.start_goal()
         finished = self.client.wait_for_result(rospy.Duration(90.0))
         with self.lock:
             feedback, modes, max_y = list(self.feedback), list(self.modes), self.max_y
@@ -268,12 +271,7 @@ class TestPushSupervision(unittest.TestCase):
     def test_a_box_no_push_of_which_opens_a_way_is_gone_round_through_the_next(self):
         if self.scenario != "two_lanes":
             self.skipTest("scenario " + self.scenario)
-        goal = MoveBaseGoal()
-        goal.target_pose.header.frame_id = "map"
-        goal.target_pose.header.stamp = rospy.Time.now()
-        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = GOAL
-        goal.target_pose.pose.orientation.w = 1.0
-        self.client.send_goal(goal)
+        self.start_goal()
         deadline = rospy.Time.now() + rospy.Duration(30.0)
         while rospy.Time.now() < deadline:
             with self.lock:
