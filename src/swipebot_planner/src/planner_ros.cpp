@@ -1110,7 +1110,8 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   if (n.push_outcome_other_route && other_route_ == 0 && !pushed.empty())
   {
     // Every way round pushes another object. Pushing this one as planned, where no push of it opens a way, drives it
-    // into what closes its way (random:68: a trolley pushed with 0-0.25 m of room, jammed, then found too heavy):
+    // into what closes its way (random:68, session 29: every push of object 7 had 0-0.25 m of room; pushed as planned,
+    // it was found too heavy):
     // try the way round through the next object, kept if the look-ahead finds a push of that one that opens a way.
     ROS_INFO(
         "planner: no push of object %u opens a way past it (%s); its way round pushes object %u: trying that way (%.0f "
