@@ -867,12 +867,19 @@ void PlannerRos::alignPush(const Eigen::Vector2d& robot)
   const bool again = other_route_ != 0 && push_dirs_.count(id) != 0;
   if (push_dirs_.count(id) == 0 || again)
   {
-    Eigen::Vector2d direction = again ? push_dirs_[id] : Eigen::Vector2d::Zero();
-    const bool decided = again
-                             ? pushOpensWay(id, robot, &direction)
-                             : pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction,
-                                             n.push_sweep_distance, config_.grid.footprint_margin, jams_.jammed(id)) &&
-                                   !startPeek(id, movable, direction, robot) && pushOpensWay(id, robot, &direction);
+    Eigen::Vector2d direction;
+    bool decided;
+    if (again)
+    {
+      direction = push_dirs_[id];
+      decided = pushOpensWay(id, robot, &direction);
+    }
+    else
+    {
+      decided = pushDirection(grid_, path_, id, movable.footprint, n.push_snap_angle, &direction, n.push_sweep_distance,
+                              config_.grid.footprint_margin, jams_.jammed(id)) &&
+                !startPeek(id, movable, direction, robot) && pushOpensWay(id, robot, &direction);
+    }
     if (!decided)
     {
       return;
@@ -1090,9 +1097,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   {
     ROS_INFO("planner: no push of object %u opens a way past it (%s): going round it (%.0f ms)", id, tried.c_str(), ms);
     otherRouteFound(id, "it has a way round that pushes nothing");
-    set_aside_.insert(id);
-    grid_dirty_ = true;
-    force_replan_ = true;
+    setAside(id);
     return false;
   }
   if (other_route_ != 0 && other_route_ != id)
@@ -1118,9 +1123,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
         "ms)",
         id, tried.c_str(), pushed.front(), ms);
     other_route_ = id;
-    set_aside_.insert(id);
-    grid_dirty_ = true;
-    force_replan_ = true;
+    setAside(id);
     return false;
   }
   ROS_INFO(
@@ -1139,6 +1142,13 @@ void PlannerRos::otherRouteFound(uint32_t id, const char* why)
              other_route_, why, other_route_);
     other_route_ = 0;  // stays set aside, as any object no push of which opens a way
   }
+}
+
+void PlannerRos::setAside(uint32_t id)
+{
+  set_aside_.insert(id);
+  grid_dirty_ = true;
+  force_replan_ = true;
 }
 
 void PlannerRos::endOtherRoute()
@@ -1400,9 +1410,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
           ROS_INFO("planner: object %u pushed %.2f m, where the way past it opens: going round it", o->id,
                    (centroid - opens->second.from).dot(opens->second.direction));
           way_opens_.erase(opens);
-          set_aside_.insert(o->id);
-          grid_dirty_ = true;
-          force_replan_ = true;
+          setAside(o->id);
         }
         else
         {

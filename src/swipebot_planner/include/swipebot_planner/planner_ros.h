@@ -202,6 +202,8 @@ private:
   /** The look-ahead of object id found a way past it (why, for the log): an object set aside on trial, whose way round
    *  leads through id (push_outcome_other_route), stays set aside. */
   void otherRouteFound(uint32_t id, const char* why);
+  /** Object id blocked for the planner (set_aside_), the grid rebuilt and a replan due: the plan goes round it. */
+  void setAside(uint32_t id);
   /** The object set aside on trial is pushed as planned after all (released; the next replan plans through it). */
   void endOtherRoute();
   /**
