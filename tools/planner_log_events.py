@@ -4,8 +4,9 @@
     python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder
 
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
-unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face, set-asides (and
-the ways round through another object tried instead of a push as planned: kept, or ended),
+unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face (and a push that
+opens a way only after push_outcome_soonest weighed against the later ones), set-asides (and the ways round through
+another object tried instead of a push as planned: kept, or ended),
 too-heavy verdicts, jams and their retries, the rotate recovery before "no path" (and a plan found while turning),
 line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs, the
 turns to face away from what the rim touches and the turns on the spot before an arc that would press it) and the
@@ -35,6 +36,7 @@ EVENTS = {
     "retry": "pushing it again another way",
     "off_face": "off its faces instead",
     "onto_other_face": "onto another face instead",
+    "soonest": "the soonest a way opens is pushing it",
     "ran_into": "ran into something",
     "look_round": "turning in place to look round",
     "path_after_turn": "a path again after turning",

@@ -90,6 +90,11 @@ push_outcome_other_faces: true  # then pushes onto the faces not looked at yet, 
                                 #   push sideways, towards a wall, that opens the gap beside the object (random:62: a
                                 #   box pushed 0.3 m towards the wall, push_solvable's witness; the faces tried before
                                 #   all drove it on into the gap ahead)
+push_outcome_soonest: 0.5       # m: a push that opens a way only after more than this is weighed against the pushes
+                                #   looked at after it (the other faces, off them), each looked at only as far as it
+                                #   would open one sooner and only where the robot can stand behind it: the one opening a
+                                #   way soonest is taken (the first is mostly along the corridor, into what the robot
+                                #   cannot see) (0 = off)
 push_outcome_other_route: true  # when no push opens a way and every way round the object pushes another one, that way
                                 #   is tried instead of pushing as planned: set aside, kept if the look-ahead then finds
                                 #   a push of the object it leads through that opens a way, else pushed as planned

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseActionGoal.h>
@@ -84,6 +85,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_distance and push_outcome_frontier_min must be >= 0, push_outcome_step > 0";
   }
+  if (!(push_outcome_soonest >= 0.0))
+  {
+    return "push_outcome_soonest must be >= 0";
+  }
   if (!(push_outcome_off_face_angle >= 0.0) || !(push_outcome_off_face_angle < M_PI_2))
   {
     return "push_outcome_off_face_angle must be in [0, pi/2)";
@@ -156,6 +161,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
+  get("push_outcome_soonest", n.push_outcome_soonest);
   get("push_outcome_other_route", n.push_outcome_other_route);
   get("push_peek", n.push_peek);
   get("push_peek_clearance", n.push_peek_clearance);
@@ -1003,34 +1009,88 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
   std::vector<Eigen::Vector2d> excluded = jammed, faces, looked;
   std::string tried;
-  // Whether a push along candidate opens a way; if so it is the push (the first way looked at is avoided).
+  // The pushes are looked at in the order they line up with the plan, so the first to open a way is mostly along the
+  // corridor, driving the object on into what the robot cannot see. One that opens a way only after more than
+  // push_outcome_soonest m is weighed against the pushes looked at after it (a short one sideways; random:97 in
+  // session 31: a box pushed along the gap opened one after 0.75 m, onto another face after 0.25 m), each looked at
+  // only as far as it would open one sooner, and only where the robot can stand behind it (there it could not).
+  struct Soonest
+  {
+    Eigen::Vector2d direction;
+    std::string how;
+    double clears_at;
+  };
+  std::optional<Soonest> soonest;
+  const Eigen::Vector2d first = *direction;
+  // The push along candidate is the push: it opens a way after clears_at m.
+  const auto take = [&](const Eigen::Vector2d& candidate, const std::string& how, double clears_at)
+  {
+    if (const swipebot_msgs::SemanticObject* o = findObject(id))
+    {
+      way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, clears_at, target, unseen_goal };
+    }
+    const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
+    if (soonest)
+    {
+      ROS_INFO(
+          "planner: pushing object %u %s: the soonest a way opens is pushing it (%.2f, %.2f)%s (after %.2f m; "
+          "%.0f ms)",
+          id, tried.c_str(), candidate.x(), candidate.y(), how.c_str(), clears_at, ms);
+    }
+    else if (!tried.empty())
+    {
+      ROS_INFO(
+          "planner: pushing object %u %s leaves no way past it; pushing it (%.2f, %.2f)%s instead (a way opens after "
+          "%.2f m; %.0f ms)",
+          id, tried.c_str(), candidate.x(), candidate.y(), how.c_str(), clears_at, ms);
+    }
+    if (candidate != first)
+    {
+      jams_.avoid(id, first);
+      *direction = candidate;
+    }
+    otherRouteFound(id, "a push of it opens a way");
+  };
+  // Whether a push along candidate opens a way (soon enough); if so it is the push (the first way looked at is
+  // avoided).
   const auto opens = [&](const Eigen::Vector2d& candidate, const char* how)
   {
     looked.push_back(candidate);
-    const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, params);
-    if (outcome.clears())
+    PushOutcomeParams looking = params;
+    if (soonest)
     {
-      if (const swipebot_msgs::SemanticObject* o = findObject(id))
-      {
-        way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, outcome.clears_at, target,
-                           unseen_goal };
-      }
-      if (!tried.empty())
-      {
-        ROS_INFO(
-            "planner: pushing object %u %s leaves no way past it; pushing it (%.2f, %.2f)%s instead (a way "
-            "opens after %.2f m; %.0f ms)",
-            id, tried.c_str(), candidate.x(), candidate.y(), how, outcome.clears_at,
-            (ros::WallTime::now() - started).toSec() * 1e3);
-        jams_.avoid(id, *direction);
-        *direction = candidate;
-      }
-      otherRouteFound(id, "a push of it opens a way");
+      looking.max_distance = soonest->clears_at - 0.5 * params.step;  // only a way that opens sooner counts
+    }
+    const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, looking);
+    // Weighed against a push that opens a way later, a sooner one counts only where the robot can stand behind it.
+    const swipebot_msgs::SemanticObject* o = findObject(id);
+    const bool stands = !soonest || (o && prePushFor(fromMsg(*o), candidate).free);
+    char text[112];
+    if (outcome.clears() && stands &&
+        (!(n.push_outcome_soonest > 0.0) || outcome.clears_at <= n.push_outcome_soonest + 1e-6))
+    {
+      take(candidate, how, outcome.clears_at);
       return true;
     }
-    char text[96];
-    std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) (room %.2f m)", tried.empty() ? "" : ", ", candidate.x(),
-                  candidate.y(), outcome.room);
+    if (outcome.clears())
+    {
+      if (stands)
+      {
+        soonest = Soonest{ candidate, how, outcome.clears_at };
+      }
+      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f)%s (a way after %.2f m%s)", tried.empty() ? "" : ", ",
+                    candidate.x(), candidate.y(), how, outcome.clears_at, stands ? "" : ", nowhere to stand behind it");
+    }
+    else if (soonest)
+    {
+      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f)%s (none sooner)", tried.empty() ? "" : ", ", candidate.x(),
+                    candidate.y(), how);
+    }
+    else
+    {
+      std::snprintf(text, sizeof(text), "%s(%.2f, %.2f) (room %.2f m)", tried.empty() ? "" : ", ", candidate.x(),
+                    candidate.y(), outcome.room);
+    }
     tried += text;
     return false;
   };
@@ -1081,6 +1141,11 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
         return true;
       }
     }
+  }
+  if (soonest)
+  {
+    take(soonest->direction, soonest->how, soonest->clears_at);
+    return true;
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;

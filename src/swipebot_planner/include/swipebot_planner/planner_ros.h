@@ -92,6 +92,8 @@ struct NodeParams
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
                                          //   whose pre-push pose is free
+  double push_outcome_soonest = 0.5;     // m: a push that opens a way only after more than this is weighed against the
+                                      //   pushes looked at after it; the one opening a way soonest is taken (0 = off)
   bool push_outcome_other_route = true;  // when no push opens a way and every way round pushes another object: go
                                          //   round through the first of them if a push of it opens a way
   bool push_peek = true;                 // while the goal is unseen, look past an object from beside its front face

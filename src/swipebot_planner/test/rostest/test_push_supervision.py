@@ -15,7 +15,10 @@ the box the planner drives to the place beside its front face to look past it, p
 there takes the way round, never pushing it), or "two_lanes" (an inner wall splits the corridor into two
 lanes; the cheap box 7 fills the lower one wall to wall with a block right ahead of it, so no push of it
 opens a way, and a dear box 8 fills the upper one, open ahead: the planner goes round box 7 through box 8,
-push_outcome_other_route, and lines up behind box 8 first).
+push_outcome_other_route, and lines up behind box 8 first), or "doorway" (the box stands in front of the door
+of a passage 0.8 m wide and 1.6 m long, in a room: pushed along the plan, through the passage, it opens a way only
+once out of it, after 2.5 m; pushed onto its side, up or down in the room, after 0.75 m: push_outcome_soonest takes
+that push, and the robot lines up beside the box).
 """
 
 import math
@@ -41,15 +44,21 @@ BOXES = {
     "goal_in_box": (2.5, 0.2, 3.0, 2.8),
     "unseen": (2.5, 0.2, 3.0, 1.9),
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
+    "doorway": (2.5, 1.25, 3.0, 1.75),
 }
 # two_lanes: the inner wall and the block ahead of box 7 (x0, y0, x1, y1, lethal), and box 8 with its push cost (s).
-WALLS = {"two_lanes": [(1.8, 1.4, 4.2, 1.6), (3.0, 0.2, 3.6, 0.7)]}
+# doorway: the walls of a passage 0.8 m wide from x 3.0 to 4.6, the box in front of its door.
+WALLS = {
+    "two_lanes": [(1.8, 1.4, 4.2, 1.6), (3.0, 0.2, 3.6, 0.7)],
+    "doorway": [(3.0, 0.2, 4.6, 1.1), (3.0, 1.9, 4.6, 2.8)],
+}
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
 UNSEEN_FROM = {"unseen": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown cells (-1)
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
 GOALS = {
     "goal_in_box": (2.9, 1.0),
     "two_lanes": (5.2, 1.0),
+    "doorway": (5.4, 0.6),
 }  # in the box's far half: lethal once the box is found too heavy
 GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
@@ -284,6 +293,23 @@ class TestPushSupervision(unittest.TestCase):
             where = "robot at (%.2f, %.2f), modes %s, objects %s" % (self.x, self.y, modes, targets)
         self.assertTrue(targets, "no object approached within 30 s: " + where)
         self.assertEqual(targets[0], 8, "box 7 (no push of it opens a way) approached before box 8: " + where)
+
+    def test_the_push_that_opens_a_way_soonest_is_taken(self):
+        if self.scenario != "doorway":
+            self.skipTest("scenario " + self.scenario)
+        self.start_goal()
+        deadline = rospy.Time.now() + rospy.Duration(40.0)
+        touched = None  # where the robot first comes to touch the box
+        while rospy.Time.now() < deadline and touched is None:
+            with self.lock:
+                if box_distance(self.x, self.y) < ROBOT_RADIUS + 0.05:
+                    touched = (self.x, self.y)
+                modes = list(self.modes)
+            rospy.sleep(0.02)
+        self.client.cancel_goal()
+        self.assertIsNotNone(touched, "the box was not reached within 40 s: modes %s" % modes)
+        where = "robot touched the box at (%.2f, %.2f), modes %s" % (touched + (modes,))
+        self.assertTrue(touched[1] < BOX[1] or touched[1] > BOX[3], "pushed through the passage: " + where)
 
     def test_heavy_box_is_reported_and_avoided(self):
         if self.scenario != "detour":
