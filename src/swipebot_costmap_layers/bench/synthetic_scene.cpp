@@ -131,23 +131,28 @@ CloudView viewOf(const std::vector<std::uint8_t>& data)
   return v;
 }
 
-ScanInput renderScan(const Scene& scene, double laser_z, double range_max)
+ScanInput renderScan(const Scene& scene, double laser_z, double range_max, double pitch)
 {
   ScanInput s;
   s.sensor_x = scene.robot_x + 0.17 * std::cos(scene.robot_yaw);
   s.sensor_y = scene.robot_y + 0.17 * std::sin(scene.robot_yaw);
+  s.sensor_z = laser_z;
   s.sensor_yaw = scene.robot_yaw;
+  s.tilt_x = -std::sin(pitch);  // a pitch about y turns x towards -z; y stays level
   s.angle_min = -135.0 * M_PI / 180.0;
   s.angle_increment = 0.25 * M_PI / 180.0;
   s.range_min = 0.1;
   s.range_max = range_max;
   const int n = 1081;
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(scene.robot_yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                                  .toRotationMatrix();
   const Eigen::Vector3d o(s.sensor_x, s.sensor_y, laser_z);
   for (int k = 0; k < n; ++k)
   {
-    const double a = s.sensor_yaw + s.angle_min + k * s.angle_increment;
-    const Eigen::Vector3d d(std::cos(a), std::sin(a), 0.0);
-    double best = std::numeric_limits<double>::infinity();
+    const double a = s.angle_min + k * s.angle_increment;
+    const Eigen::Vector3d d = rot * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    double best = d.z() < 0.0 ? -laser_z / d.z() : std::numeric_limits<double>::infinity();  // the floor
     for (const Box& b : scene.boxes)
     {
       best = std::min(best, hitBox(b, o, d));

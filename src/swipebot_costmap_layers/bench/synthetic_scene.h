@@ -52,8 +52,9 @@ Eigen::Isometry3d cameraToMap(const Scene& scene, const Camera& cam);
 std::size_t renderCloud(const Scene& scene, const Camera& cam, std::vector<std::uint8_t>& data);
 CloudView viewOf(const std::vector<std::uint8_t>& data);
 
-/// A 270-degree, 0.25-degree scan from a laser at base_link + (0.17, 0) m, height laser_z (urdf).
-ScanInput renderScan(const Scene& scene, double laser_z = 0.22, double range_max = 30.0);
+/// A 270-degree, 0.25-degree scan from a laser at base_link + (0.17, 0) m, height laser_z (urdf). pitch (rad,
+/// positive nose down, as a body tipped forward) tilts the scan plane; its rays then also meet the floor (z = 0).
+ScanInput renderScan(const Scene& scene, double laser_z = 0.22, double range_max = 30.0, double pitch = 0.0);
 /// The same camera at another resolution (same field of view).
 Camera scaled(const Camera& cam, int width, int height);
 

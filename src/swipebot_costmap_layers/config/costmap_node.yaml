@@ -20,6 +20,11 @@ origin_y: -10.0       # m, map y of the grid's corner
 robot_radius: 0.25    # m: inscribed radius (253 within it of lethal cells) and the robot's own footprint
 raytrace_range: 8.0   # m: LIDAR rays clear cells (and prove object cells free) at most this far
 obstacle_range: 8.0   # m: LIDAR hits farther than this are not marked
+scan_min_obstacle_height: 0.05  # m, map z (costmap_2d's min/max_obstacle_height, for the LIDAR): a falling ray
+scan_max_obstacle_height: 2.0   #   that hits lower met the floor, a rising one that hits higher passed over every
+                                #   obstacle; neither marks nor clears. A tipped robot (wedged onto an object,
+                                #   random:198) tips its laser: without this, its floor hits fill the map with
+                                #   lethal fans. The tilt comes from tf (odom -> base_link carries roll and pitch)
 max_pending_scans: 40  # scans buffered between two updates (oldest dropped)
 
 cloud:

@@ -20,14 +20,18 @@ namespace swipebot_costmap_layers
 {
 struct CostmapParams
 {
-  double size_x_m{ 20.0 };              ///< grid width along map x, m
-  double size_y_m{ 20.0 };              ///< grid height along map y, m
-  double resolution{ 0.05 };            ///< m per cell
-  double origin_x{ -5.0 };              ///< map-frame x of the grid's corner (cell 0,0), m
-  double origin_y{ -10.0 };             ///< map-frame y of the grid's corner, m
-  double robot_radius{ 0.25 };          ///< m; inscribed radius; the robot's own footprint is never an obstacle
-  double raytrace_range{ 8.0 };         ///< m, LIDAR rays clear at most this far
-  double obstacle_range{ 8.0 };         ///< m, LIDAR hits farther than this are not marked
+  double size_x_m{ 20.0 };       ///< grid width along map x, m
+  double size_y_m{ 20.0 };       ///< grid height along map y, m
+  double resolution{ 0.05 };     ///< m per cell
+  double origin_x{ -5.0 };       ///< map-frame x of the grid's corner (cell 0,0), m
+  double origin_y{ -10.0 };      ///< map-frame y of the grid's corner, m
+  double robot_radius{ 0.25 };   ///< m; inscribed radius; the robot's own footprint is never an obstacle
+  double raytrace_range{ 8.0 };  ///< m, LIDAR rays clear at most this far
+  double obstacle_range{ 8.0 };  ///< m, LIDAR hits farther than this are not marked
+  /// m, map z: LIDAR hits lower or higher than this are dropped (neither marked nor cleared along), as
+  /// costmap_2d's min/max_obstacle_height: a tipped scanner's rays meet the floor.
+  double scan_min_obstacle_height{ 0.05 };
+  double scan_max_obstacle_height{ 2.0 };
   std::size_t max_pending_scans{ 40 };  ///< scans buffered between updates (oldest dropped)
   CloudPipelineParams cloud;
   TrackerParams tracker;
@@ -39,7 +43,12 @@ struct ScanInput
 {
   double sensor_x{ 0.0 };
   double sensor_y{ 0.0 };
-  double sensor_yaw{ 0.0 };  ///< map-frame yaw of the scanner's x axis, rad
+  double sensor_z{ 0.0 };    ///< map-frame height of the scanner, m
+  double sensor_yaw{ 0.0 };  ///< map-frame yaw of the scanner's x axis (its horizontal projection), rad
+  /// Tilt of the scan plane: the map z of the unit rays at scan angle 0 (the x axis) and +90 degrees (0, 0 = level).
+  /// A ray at scan angle a climbs r * (cos a * tilt_x + sin a * tilt_y) over range r.
+  double tilt_x{ 0.0 };
+  double tilt_y{ 0.0 };
   double angle_min{ 0.0 };
   double angle_increment{ 0.0 };
   double range_min{ 0.0 };

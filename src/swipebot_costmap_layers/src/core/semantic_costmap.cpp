@@ -38,6 +38,10 @@ void CostmapParams::validate() const
   {
     fail("raytrace_range and obstacle_range must be > 0");
   }
+  if (!(scan_max_obstacle_height > scan_min_obstacle_height))
+  {
+    fail("scan_max_obstacle_height must be > scan_min_obstacle_height");
+  }
   if (max_pending_scans < 1)
   {
     fail("max_pending_scans must be >= 1");
@@ -90,6 +94,11 @@ void SemanticCostmap::addScan(const ScanInput& scan)
   const bool origin_in = grid.worldToMap(scan.sensor_x, scan.sensor_y, oi, oj);
   const int max_cells = static_cast<int>(std::ceil(params_.raytrace_range / grid.resolution())) + 2;
   const std::uint32_t epoch = world.epoch;
+  // The unit rays at scan angles 0 and +90 degrees in the horizontal frame (u along sensor_yaw, v to its left) and
+  // z: x = (hx, 0, tilt_x), y = (p, q, tilt_y), orthonormal. Level: hx = q = 1, p = 0.
+  const double hx = std::sqrt(std::max(0.0, 1.0 - scan.tilt_x * scan.tilt_x));
+  const double p = hx > 1e-9 ? -scan.tilt_x * scan.tilt_y / hx : 0.0;
+  const double q = std::sqrt(std::max(0.0, 1.0 - scan.tilt_y * scan.tilt_y - p * p));
   for (std::size_t k = 0; k < scan.ranges.size(); ++k)
   {
     const float r = scan.ranges[k];
@@ -97,13 +106,31 @@ void SemanticCostmap::addScan(const ScanInput& scan)
     {
       continue;  // no information (REP-117: NaN / below range_min)
     }
+    const double local = scan.angle_min + k * scan.angle_increment;
+    const double c = std::cos(local), s = std::sin(local);
+    const double along = c * hx + s * p, across = s * q;  // the ray's horizontal part
+    const double horizontal = std::hypot(along, across);
     const bool returned = std::isfinite(r) && r <= scan.range_max && r <= params_.obstacle_range;
-    const double reach = std::min<double>(std::isfinite(r) ? r : params_.raytrace_range, params_.raytrace_range);
-    const double a = scan.sensor_yaw + scan.angle_min + k * scan.angle_increment;
+    const double climb = c * scan.tilt_x + s * scan.tilt_y;  // map z gained per metre of range
+    if (returned)
+    {
+      // A ray falling below scan_min_obstacle_height met the floor (a tipped scanner), one rising above
+      // scan_max_obstacle_height passed over every obstacle: neither marks, nor is it free evidence. A level ray is
+      // kept whatever the scanner's height in tf.
+      const double z = scan.sensor_z + r * climb;
+      if ((climb < 0.0 && z < params_.scan_min_obstacle_height) ||
+          (climb > 0.0 && z > params_.scan_max_obstacle_height))
+      {
+        continue;
+      }
+    }
+    const double reach =
+        std::min<double>(std::isfinite(r) ? r * horizontal : params_.raytrace_range, params_.raytrace_range);
+    const double a = scan.sensor_yaw + std::atan2(across, along);
     const double ex = scan.sensor_x + reach * std::cos(a);
     const double ey = scan.sensor_y + reach * std::sin(a);
     obs.ends.push_back(Point2{ ex, ey });
-    obs.hit.push_back(returned && r <= params_.raytrace_range ? 1 : 0);
+    obs.hit.push_back(returned && r * horizontal <= params_.raytrace_range ? 1 : 0);
     if (!origin_in)
     {
       continue;

@@ -58,6 +58,8 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   c.robot_radius = p.param("robot_radius", c.robot_radius);
   c.raytrace_range = p.param("raytrace_range", c.raytrace_range);
   c.obstacle_range = p.param("obstacle_range", c.obstacle_range);
+  c.scan_min_obstacle_height = p.param("scan_min_obstacle_height", c.scan_min_obstacle_height);
+  c.scan_max_obstacle_height = p.param("scan_max_obstacle_height", c.scan_max_obstacle_height);
   c.max_pending_scans = static_cast<std::size_t>(p.param("max_pending_scans", static_cast<int>(c.max_pending_scans)));
   CloudPipelineParams& q = c.cloud;
   q.min_obstacle_height = p.param("cloud/min_obstacle_height", q.min_obstacle_height);
@@ -456,10 +458,14 @@ void CostmapRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   ScanInput scan;
   scan.sensor_x = to_map.translation().x();
   scan.sensor_y = to_map.translation().y();
+  scan.sensor_z = to_map.translation().z();
   const Eigen::Vector3d ax = to_map.linear() * Eigen::Vector3d::UnitX();
   scan.sensor_yaw = std::atan2(ax.y(), ax.x());
   // An upside-down scanner (z axis pointing down) sweeps clockwise in the map frame.
   const double dir = (to_map.linear() * Eigen::Vector3d::UnitZ()).z() < 0.0 ? -1.0 : 1.0;
+  // A tipped robot tips its scanner (the tf of base_link carries roll and pitch): its rays climb or fall.
+  scan.tilt_x = ax.z();
+  scan.tilt_y = dir * (to_map.linear() * Eigen::Vector3d::UnitY()).z();
   scan.angle_min = dir * msg->angle_min;
   scan.angle_increment = dir * msg->angle_increment;
   scan.range_min = msg->range_min;

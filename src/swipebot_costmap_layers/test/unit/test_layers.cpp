@@ -205,6 +205,71 @@ TEST(StaticLayer, RobotFootprintIsNeverAnObstacle)
   EXPECT_EQ(s.cost(0.0, 0.0), kFreeSpace);
 }
 
+namespace
+{
+/// Lethal cells of the master grid outside the box [x0, x1] x [y0, y1].
+int lethalOutside(const test::Stack& s, double x0, double y0, double x1, double y1)
+{
+  const CostmapGrid& m = s.costmap.master();
+  int n = 0;
+  for (int j = 0; j < m.sizeY(); ++j)
+  {
+    for (int i = 0; i < m.sizeX(); ++i)
+    {
+      const double x = m.originX() + (i + 0.5) * m.resolution(), y = m.originY() + (j + 0.5) * m.resolution();
+      n += m.cost(i, j) == kLethalObstacle && !(x >= x0 && x <= x1 && y >= y0 && y <= y1) ? 1 : 0;
+    }
+  }
+  return n;
+}
+}  // namespace
+
+TEST(StaticLayer, FloorHitsOfATippedScannerAreNotObstacles)
+{
+  // The robot tipped 10 degrees forward (wedged onto an object, random:198): its laser, 0.22 m up, meets the floor
+  // 1.3-4 m away beside a wall 0.8 m ahead. The wall is still marked; the floor is not.
+  synthetic::Scene scene;
+  scene.boxes = { wall(1.01, -1.0, 1.1, 1.0) };
+  const double pitch = 10.0 * M_PI / 180.0;
+  test::Stack tipped;
+  tipped.costmap.setRobotPose(0.0, 0.0);
+  tipped.costmap.addScan(synthetic::renderScan(scene, 0.22, 30.0, pitch));
+  tipped.costmap.update();
+  EXPECT_EQ(tipped.cost(1.02, 0.0), kLethalObstacle);
+  EXPECT_EQ(lethalOutside(tipped, 0.95, -1.05, 1.15, 1.05), 0);
+  // Control: the same ranges taken as level (a tf without the body's pitch) mark the floor as a fan of obstacles.
+  ScanInput flat = synthetic::renderScan(scene, 0.22, 30.0, pitch);
+  flat.tilt_x = 0.0;
+  test::Stack level;
+  level.costmap.setRobotPose(0.0, 0.0);
+  level.costmap.addScan(flat);
+  level.costmap.update();
+  EXPECT_GT(lethalOutside(level, 0.95, -1.05, 1.15, 1.05), 50);
+}
+
+TEST(StaticLayer, ARisingRayAboveEveryObstacleIsDropped)
+{
+  // Tipped backwards 20 degrees, the laser's forward rays climb 0.36 m per metre: a wall 3 m tall, 5.8 m ahead, is
+  // met 2.35 m up, above scan_max_obstacle_height, and not marked; the level rays straight to the side still mark.
+  synthetic::Scene scene;
+  scene.boxes = { synthetic::Box{ { 6.01, -3.0, 0.0 }, { 6.1, 3.0, 3.0 }, 0 }, wall(-1.0, 1.01, 7.0, 1.1) };
+  const double pitch = -20.0 * M_PI / 180.0;
+  test::Stack s;
+  s.costmap.setRobotPose(0.0, 0.0);
+  s.costmap.addScan(synthetic::renderScan(scene, 0.22, 30.0, pitch));
+  s.costmap.update();
+  EXPECT_NE(s.cost(6.02, 0.0), kLethalObstacle);
+  EXPECT_EQ(s.cost(0.17, 1.02), kLethalObstacle);
+  // Control: the same scan with its hits kept (no upper limit) marks the wall there.
+  CostmapParams p = test::firstSight();
+  p.scan_max_obstacle_height = 3.0;
+  test::Stack kept(p);
+  kept.costmap.setRobotPose(0.0, 0.0);
+  kept.costmap.addScan(synthetic::renderScan(scene, 0.22, 30.0, pitch));
+  kept.costmap.update();
+  EXPECT_EQ(kept.cost(6.02, 0.0), kLethalObstacle);
+}
+
 TEST(StaticLayer, RayTracingClearsAnObstacleThatLeft)
 {
   test::Stack s;

@@ -142,6 +142,13 @@ class Robot:
         pos, orn = self.base_pose()
         return Pose2D(float(pos[0]), float(pos[1]), yaw_of(orn))
 
+    def attitude(self) -> tuple[float, float, float]:
+        """base_link's height above the floor (m), roll and pitch (rad, ZYX Euler angles under the yaw): 0, 0, 0
+        on level floor; the body tips when it drives onto an object or is wedged against one."""
+        pos, orn = self.base_pose()
+        roll, pitch, _ = pb.getEulerFromQuaternion(orn, physicsClientId=self.client)
+        return float(pos[2]), float(roll), float(pitch)
+
     def link_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """World position and 3x3 rotation of a URDF link frame."""
         if self.link_index[name] < 0:

@@ -104,6 +104,12 @@ def pose2d_transform(parent: str, child: str, pose, stamp) -> TransformStamped:
     return transform_msg(parent, child, (pose.x, pose.y, 0.0), yaw_quaternion(pose.yaw), stamp)
 
 
+def pose3d_transform(parent: str, child: str, pose, attitude, stamp) -> TransformStamped:
+    """pose (x, y, yaw) with attitude (z, roll, pitch): a tipped body's frame, the yaw applied last (ZYX)."""
+    z, roll, pitch = attitude
+    return transform_msg(parent, child, (pose.x, pose.y, z), rpy_quaternion(roll, pitch, pose.yaw), stamp)
+
+
 def urdf_fixed_transforms(urdf_path: str, stamp) -> list[TransformStamped]:
     """The fixed joints of the URDF (sensor frames, casters) as static transforms."""
     out = []

@@ -140,7 +140,9 @@ class SimNode:
             self.tf.sendTransform(
                 [
                     conv.pose2d_transform("map", "odom", w.map_to_odom(), stamp),
-                    conv.pose2d_transform("odom", "base_link", pose, stamp),
+                    # Wheel odometry's x, y, yaw with the body's height, roll and pitch (an IMU's part of the
+                    # estimate): a body tipped onto an object tips its laser, whose rays then meet the floor.
+                    conv.pose3d_transform("odom", "base_link", pose, w.attitude(), stamp),
                 ]
             )
             self.joint_pub.publish(conv.joint_state_msg(*w.joint_states(), stamp))

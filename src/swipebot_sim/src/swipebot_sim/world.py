@@ -226,6 +226,11 @@ class World:
         x, y, yaw = self.robot.odom
         return Pose2D(float(x), float(y), float(yaw)), self.robot.odom_twist
 
+    def attitude(self) -> tuple[float, float, float]:
+        """True base_link height (m), roll and pitch (rad), as an IMU-aided state estimate has them: odom ->
+        base_link carries them (the laser and camera frames tip with the body)."""
+        return self.robot.attitude()
+
     def map_to_odom(self) -> Pose2D:
         """Ground-truth map -> odom (stands in for SLAM): true map->base composed with odom->base^-1."""
         t = self.robot_pose()

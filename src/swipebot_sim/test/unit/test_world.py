@@ -57,3 +57,47 @@ def test_each_kind_is_labelled_with_its_class():
             centre = labels[40:80, 60:100]
             assert (centre == class_id).mean() > 0.2 or class_id == 0
             assert depth[60, 80] > 0
+
+
+def rot_zyx(yaw, pitch, roll):
+    cy, sy, cp, sp, cr, sr = (
+        math.cos(yaw),
+        math.sin(yaw),
+        math.cos(pitch),
+        math.sin(pitch),
+        math.cos(roll),
+        math.sin(roll),
+    )
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def test_attitude_completes_the_tf_chain_of_a_tipped_body():
+    """map -> odom -> base_link (x, y, yaw of odometry with the attitude's z, roll, pitch) -> laser is the laser's
+    true pose: level on the floor, and tipped (a body wedged onto an object) too -- what the costmap needs to know
+    where a tipped laser's rays go."""
+    import pybullet as pb
+
+    with World(load_scenario("random:3"), seed=1) as world:
+        for _ in range(100):
+            world.set_cmd_vel(0.2, 0.3)
+            world.step()
+        z, roll, pitch = world.attitude()
+        assert abs(z) < 0.01 and abs(roll) < 0.02 and abs(pitch) < 0.02  # level floor: level
+        body = world.robot.body
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=world.client)
+        _, _, yaw = pb.getEulerFromQuaternion(orn)
+        tipped = pb.getQuaternionFromEuler((0.05, 0.25, yaw))
+        pb.resetBasePositionAndOrientation(body, (pos[0], pos[1], pos[2] + 0.05), tipped, physicsClientId=world.client)
+        z, roll, pitch = world.attitude()
+        assert abs(pitch - 0.25) < 1e-6 and abs(roll - 0.05) < 1e-6 and z > 0.03
+        odom, _ = world.odometry()
+        mo = world.map_to_odom()
+        r_base = rot_zyx(mo.yaw, 0, 0) @ rot_zyx(odom.yaw, pitch, roll)
+        c, s = math.cos(mo.yaw), math.sin(mo.yaw)
+        t_base = np.array([mo.x + c * odom.x - s * odom.y, mo.y + s * odom.x + c * odom.y, z])
+        laser_pos, laser_rot = world.robot.link_pose("laser")
+        assert np.allclose(t_base + r_base @ np.array([0.17, 0.0, 0.22]), laser_pos, atol=1e-6)
+        assert np.allclose(r_base, laser_rot, atol=1e-6)
