@@ -23,6 +23,7 @@ import numpy as np
 PUSH_THRESHOLD_M = 0.05
 """An object whose centroid moved further than this counts as pushed."""
 FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
+TIPPED_DEG = 10.0  # a body tilted farther than this from upright drove onto what it pushed against
 ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
 MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
 
@@ -80,6 +81,9 @@ class RunRecord:
     # Distinct object ids the costmap published during the run (against len(objects_start), the true objects): the
     # excess is perception's churn (phantoms, an object relabelled or lost and found again under a new id).
     tracked_objects: int | None = None
+    # The body's largest tilt from upright over the run (tf map -> base_link, which carries roll and pitch), degrees:
+    # a robot wedged against an object climbs onto it (random:198: 15-34 degrees).
+    max_tilt_deg: float | None = None
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -233,6 +237,7 @@ class RunMetrics:
     true_objects: int = 0
     tracked_objects: int | None = None
     push_solvable: bool | None = None
+    max_tilt_deg: float | None = None
     repeat: int = 0  # which repeat of the same scenario, seed, perception and planner (evaluate --repeats)
 
 
@@ -301,6 +306,7 @@ def metrics(record: RunRecord) -> RunMetrics:
         true_objects=len(record.objects_start),
         tracked_objects=record.tracked_objects,
         push_solvable=record.push_solvable,
+        max_tilt_deg=record.max_tilt_deg,
     )
 
 
@@ -341,6 +347,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
                 "fragile_contacts": int(sum(r.fragile_contacts for r in items)),
                 "fragile_moved": int(sum(r.fragile_moved for r in items)),
+                "tipped_runs": sum(1 for r in items if r.max_tilt_deg is not None and r.max_tilt_deg > TIPPED_DEG),
                 "mean_ins": float(np.mean([r.ins for r in items])),
                 "failed_way_open": sum(1 for r in items if not r.success and r.way_open_at_end),
                 # Object ids the costmap published per true object (1.0: every object one id, no phantom).
@@ -366,18 +373,19 @@ def markdown_table(summary: Sequence[dict]) -> str:
         "| scenario | perception | planner | runs | success | success (solvable) | 95 %% interval (solvable)"
         " | success (solvable, %.0f cm to spare)"
         " | success (push-solvable) | mean time to goal (s) | mean path (m) | pushes/run | fragile contacts"
-        " | fragile moved | mean INS"
+        " | fragile moved | tipped > %.0f° | mean INS"
         " | failed, way open | failed solvable: still solvable / made unsolvable | object ids per object |"
-        % (100 * MIN_CLEARANCE_M)
+        % (100 * MIN_CLEARANCE_M, TIPPED_DEG)
     )
-    lines = [head, "|" + "---|" * 18]
+    lines = [head, "|" + "---|" * 19]
 
     def fmt(v, spec="%.1f"):
         return "—" if v is None else spec % v
 
     for s in summary:
         lines.append(
-            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %s | %s | %.2f | %d | %d | %.3f | %d | %d / %d | %s |"
+            "| %s | %s | %s | %d | %.0f %% | %s | %s | %s | %s | %s | %s | %.2f | %d | %d | %d | %.3f | %d"
+            " | %d / %d | %s |"
             % (
                 s["scenario"],
                 s["perception"],
@@ -401,6 +409,7 @@ def markdown_table(summary: Sequence[dict]) -> str:
                 s["mean_objects_pushed"],
                 s["fragile_contacts"],
                 s.get("fragile_moved", 0),
+                s.get("tipped_runs", 0),
                 s["mean_ins"],
                 s.get("failed_way_open", 0),
                 s.get("failed_still_solvable", 0),

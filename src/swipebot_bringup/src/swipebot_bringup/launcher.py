@@ -115,6 +115,7 @@ class Recorder:
         self.classes = classes
         self.lock = threading.Lock()
         self.trajectory: list[tuple] = []
+        self.max_tilt_deg = 0.0  # the body's largest tilt from upright (tf carries roll and pitch)
         self.contacts: list[ev.Contact] = []
         self.first_objects = None
         self.last_objects = None
@@ -149,7 +150,10 @@ class Recorder:
             return
         q = t.transform.rotation
         yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        up = 1 - 2 * (q.x * q.x + q.y * q.y)  # the z component of the body's z axis
+        tilt = math.degrees(math.acos(max(-1.0, min(1.0, up))))
         with self.lock:
+            self.max_tilt_deg = max(self.max_tilt_deg, tilt)
             stamp = t.header.stamp.to_sec()
             if not self.trajectory or stamp > self.trajectory[-1][0]:
                 self.trajectory.append((stamp, t.transform.translation.x, t.transform.translation.y, yaw))
@@ -616,6 +620,7 @@ class Bringup:
                 modes=list(recorder.states),
                 feedback=list(recorder.feedback),
                 tracked_objects=len(recorder.tracked_ids),
+                max_tilt_deg=round(recorder.max_tilt_deg, 1),
             )
 
     def _shutdown(self) -> None:
@@ -651,7 +656,7 @@ class Bringup:
         outcome = "SUCCEEDED" if record.success else "FAILED"
         print(
             "bringup: %s %s: %s; time to goal %s s, path %.2f m, pushed [%s], fragile contacts %d, fragile moved %d,"
-            " INS %.3f"
+            " max tilt %s°, INS %.3f"
             % (
                 outcome,
                 self.opts.scenario,
@@ -661,6 +666,7 @@ class Bringup:
                 m.pushed,
                 m.fragile_contacts,
                 m.fragile_moved,
+                "—" if record.max_tilt_deg is None else "%.0f" % record.max_tilt_deg,
                 m.ins,
             ),
             flush=True,

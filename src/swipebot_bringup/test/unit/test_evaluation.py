@@ -148,6 +148,13 @@ def test_summary_and_table():
     assert n > 0 and s["tracked_per_object"] == pytest.approx(7 / (2 * n))
     assert ev.markdown_table([s]).splitlines()[2].endswith("| %.2f |" % (7 / (2 * n)))
     assert ev.RunRecord.from_dict(record(tracked_objects=5).to_dict()).tracked_objects == 5
+    # Runs whose body tilted farther than TIPPED_DEG from upright (driven onto an object); not measured: not counted.
+    tilts = [ev.metrics(record(seed=k, max_tilt_deg=t)) for k, t in enumerate((2.0, 16.5, ev.TIPPED_DEG, None, 34.0))]
+    s = ev.summarize(tilts)[0]
+    assert s["tipped_runs"] == 2
+    assert "| tipped > 10° |" in ev.markdown_table([s])
+    assert "| 0 | 0 | 2 |" in ev.markdown_table([s]).splitlines()[2]  # fragile contacts, moved, tipped
+    assert ev.RunRecord.from_dict(record(max_tilt_deg=16.5).to_dict()).max_tilt_deg == 16.5
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):

@@ -28,8 +28,8 @@ struct CostmapParams
   double robot_radius{ 0.25 };   ///< m; inscribed radius; the robot's own footprint is never an obstacle
   double raytrace_range{ 8.0 };  ///< m, LIDAR rays clear at most this far
   double obstacle_range{ 8.0 };  ///< m, LIDAR hits farther than this are not marked
-  /// m, map z: LIDAR hits lower or higher than this are dropped (neither marked nor cleared along), as
-  /// costmap_2d's min/max_obstacle_height: a tipped scanner's rays meet the floor.
+  /// m, map z (costmap_2d's min/max_obstacle_height, for the LIDAR): a falling ray that hits lower met the floor (a
+  /// tipped scanner), a rising one that hits higher passed over every obstacle; neither marks nor clears.
   double scan_min_obstacle_height{ 0.05 };
   double scan_max_obstacle_height{ 2.0 };
   std::size_t max_pending_scans{ 40 };  ///< scans buffered between updates (oldest dropped)
