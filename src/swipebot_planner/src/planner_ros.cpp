@@ -1009,6 +1009,10 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   const std::vector<Eigen::Vector2d> jammed = jams_.jammed(id);
   std::vector<Eigen::Vector2d> excluded = jammed, faces, looked;
   std::string tried;
+  // The object as the costmap last published it (objects_ does not change during this call), and as the planner
+  // prices it: for its centroid, the stand checks behind it and the directions off its faces.
+  const swipebot_msgs::SemanticObject* object = findObject(id);
+  const std::optional<MovableObject> movable = object ? std::optional<MovableObject>(fromMsg(*object)) : std::nullopt;
   // The pushes are looked at in the order they line up with the plan, so the first to open a way is mostly along the
   // corridor, driving the object on into what the robot cannot see. One that opens a way only after more than
   // push_outcome_soonest m is weighed against the pushes looked at after it (a short one sideways; random:97 in
@@ -1025,9 +1029,10 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   // The push along candidate is the push: it opens a way after clears_at m.
   const auto take = [&](const Eigen::Vector2d& candidate, const std::string& how, double clears_at)
   {
-    if (const swipebot_msgs::SemanticObject* o = findObject(id))
+    if (object)
     {
-      way_opens_[id] = { Eigen::Vector2d(o->centroid.x, o->centroid.y), candidate, clears_at, target, unseen_goal };
+      way_opens_[id] = { Eigen::Vector2d(object->centroid.x, object->centroid.y), candidate, clears_at, target,
+                         unseen_goal };
     }
     const double ms = (ros::WallTime::now() - started).toSec() * 1e3;
     if (soonest)
@@ -1063,8 +1068,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     }
     const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, looking);
     // Weighed against a push that opens a way later, a sooner one counts only where the robot can stand behind it.
-    const swipebot_msgs::SemanticObject* o = findObject(id);
-    const bool stands = !soonest || (o && prePushFor(fromMsg(*o), candidate).free);
+    const bool stands = !soonest || (movable && prePushFor(*movable, candidate).free);
     char text[112];
     if (outcome.clears() && stands &&
         (!(n.push_outcome_soonest > 0.0) || outcome.clears_at <= n.push_outcome_soonest + 1e-6))
@@ -1114,7 +1118,6 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   }
   // Then off its faces: along the plan's crossing, towards the goal (random:54).
   Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
-  const swipebot_msgs::SemanticObject* object = findObject(id);
   if (object && crossingDirection(grid_, path_, id, &crossing))
   {
     for (const Eigen::Vector2d& off :
@@ -1132,11 +1135,10 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   // gap beside the object (random:62).
   if (object && n.push_outcome_other_faces && crossing.norm() > 0.5)
   {
-    const MovableObject movable = fromMsg(*object);
     for (const Eigen::Vector2d& face :
          otherFaces(footprint, crossing, looked, jammed, std::max(n.push_outcome_off_face_angle, 0.05)))
     {
-      if (prePushFor(movable, face).free && opens(face, " onto another face"))
+      if (prePushFor(*movable, face).free && opens(face, " onto another face"))
       {
         return true;
       }
