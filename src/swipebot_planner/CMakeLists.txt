@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS
   move_base_msgs
   nav_msgs
   roscpp
+  roslib
   swipebot_msgs
   tf2
   tf2_geometry_msgs
@@ -24,8 +25,8 @@ find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp swipebot_msgs tf2 tf2_geometry_msgs tf2_ros
-                 visualization_msgs
+  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp roslib swipebot_msgs tf2 tf2_geometry_msgs
+                 tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 

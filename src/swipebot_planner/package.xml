@@ -9,6 +9,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>nav_msgs</depend>

@@ -5,6 +5,7 @@
 # --- node (NodeParams) ---
 global_frame: map               # planning frame: costmap, goal, path, markers
 robot_frame: base_link          # robot pose = tf global_frame -> robot_frame
+# semantic_classes: <swipebot_msgs>/config/semantic_classes.yaml   # the fragile classes' keep_out_m (as the costmap's)
 control_rate: 20.0              # Hz, control loop (pursuit, supervisor, cmd_vel)
 replan_period: 1.0              # s between replans while following/approaching (pushing replans every cycle;
                                 #   a costmap that cuts the current path triggers an immediate replan)

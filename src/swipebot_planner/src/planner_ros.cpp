@@ -7,7 +7,9 @@
 
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseActionGoal.h>
+#include <ros/package.h>
 #include <swipebot_msgs/ObjectFeedback.h>
+#include <swipebot_msgs/semantic_classes.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -221,6 +223,15 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("rotate_recovery_speed", r.speed);
   get("rotate_recovery_angle", r.angle);
   get("rotate_recovery_distance", r.distance);
+  std::string classes_path = ros::package::getPath("swipebot_msgs") + "/config/semantic_classes.yaml";
+  get("semantic_classes", classes_path);
+  for (const swipebot_msgs::SemanticClass& cls : swipebot_msgs::SemanticClasses::loadFile(classes_path).classes())
+  {
+    if (cls.fragile)
+    {
+      c.keep_out[cls.id] = cls.keep_out_m;
+    }
+  }
   return c;
 }
 
@@ -526,6 +537,13 @@ void PlannerRos::rebuildGrid()
     else if (o.state != swipebot_msgs::SemanticObject::STATE_MOVABLE)
     {
       blocked.push_back(fromMsg(o));
+      // A fragile object's keep-out is blocked as such, not only as lethal cells: inside a pushed object's zone
+      // the lethal cells near its footprint pass for its own (random:174: the rim grazed a vase while pushing).
+      const auto keep_out = config_.keep_out.find(o.class_id);
+      if (o.state == swipebot_msgs::SemanticObject::STATE_FRAGILE && keep_out != config_.keep_out.end())
+      {
+        blocked.back().keep_out = keep_out->second;
+      }
     }
   }
   for (const auto& [id, o] : heavy_)

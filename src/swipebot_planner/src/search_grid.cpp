@@ -227,7 +227,7 @@ SearchGrid buildSearchGrid(const CostGrid& costs, const std::vector<MovableObjec
   }
   const auto block = [&](const MovableObject& object)
   {
-    forEachCellNear(costs, object.footprint, params.robot_radius,
+    forEachCellNear(costs, object.footprint, params.robot_radius + std::max(0.0, object.keep_out),
                     [&](const Cell& c, double)
                     {
                       const int idx = grid.index(c);

@@ -113,10 +113,14 @@ struct PlannerConfig
   PurePursuitParams pursuit;
   SupervisorParams supervisor;
   RotateRecoveryParams rotate_recovery;
+  std::map<uint8_t, double> keep_out;  // m by class id: keep_out_m of the fragile classes (~semantic_classes)
   std::string validate() const;
 };
 
-/** Load ~parameters into a config (defaults for missing keys). */
+/**
+ * Load ~parameters into a config (defaults for missing keys), and the fragile classes' keep-outs from the
+ * ~semantic_classes file (swipebot_msgs' by default; a SemanticClassesError names a bad one).
+ */
 PlannerConfig loadConfig(const ros::NodeHandle& pnh);
 
 /** OccupancyGrid (costmap_2d publisher scale) -> CostGrid; false (with reason) when malformed or rotated. */

@@ -68,6 +68,7 @@ struct MovableObject
   uint32_t id = 0;
   std::vector<Eigen::Vector2d> footprint;  // convex hull, m, map frame
   double push_cost = 0.0;                  // s to push it clear
+  double keep_out = 0.0;                   // m: a blocked object's lethal margin (a fragile class's keep_out_m)
 };
 
 struct SearchGridParams
@@ -141,8 +142,10 @@ inline bool obstacleAt(const SearchGrid& grid, const Cell& c)
  * becomes its zone (step factor 1 inside: the push cost replaces the inflated cost there; lethal cells
  * farther than footprint_margin from the footprint -- walls, other obstacles -- stay blocked, and so does a
  * zone cell closer than robot_radius to one of them: the robot centre there would touch that obstacle, not
- * just the object); blocked_objects (e.g. those found too heavy, before the costmap has caught up) are
- * rasterised as blocked with the same dilation. With allow_push false every movable object is blocked too.
+ * just the object); blocked_objects (e.g. those found too heavy, before the costmap has caught up; fragile ones) are
+ * rasterised as blocked with the same dilation plus their keep_out, over any zone: a fragile object's keep-out is
+ * never a pushed object's own lethal cells, however near the two stand. With allow_push false every movable object
+ * is blocked too.
  * heavy_objects (too heavy to push, never fragile) are blocked the same way except in cells nearer to a
  * movable footprint than to theirs: perceived footprints of neighbouring boxes overlap, and the blocked
  * dilation of one must not close the push line through the other.

@@ -974,6 +974,30 @@ TEST(PathTools, AnObjectBesideAFragileOneIsKeptAwayFromToo)
   EXPECT_EQ(sweepApproaches(trolley, Eigen::Vector2d(1.0, 0.0), 0.2, vase, 0.15), -1);
 }
 
+TEST(SearchGrid, AFragileKeepOutIsNeverAPushedObjectsOwnLethalCells)
+{
+  // A vase 0.35 m above a box: its 0.3 m keep-out (lethal in the costmap) ends 0.05 m above the box, within
+  // footprint_margin of it, so those cells pass for the box's own. A robot centre inside the box 0.525 m below the
+  // vase touches no other lethal cell, yet its rim would be 0.275 m from the vase, inside the keep-out (random:174:
+  // a rim grazed a vase while pushing). Blocked with its keep_out, the vase closes that cell; the box's far side
+  // stays open.
+  CostGrid costs = corridor();
+  const MovableObject b = box(5, 2.8, 0.6, 3.2, 1.0, 2.0);
+  MovableObject vase = box(9, 2.9, 1.35, 3.1, 1.55, 0.0);
+  markLethal(&costs, b, 0.25);
+  markLethal(&costs, vase, 0.25, 0.3);
+  Cell near_vase, far_side;
+  ASSERT_TRUE(costs.worldToCell(Eigen::Vector2d(3.0, 0.825), &near_vase));
+  ASSERT_TRUE(costs.worldToCell(Eigen::Vector2d(3.0, 0.675), &far_side));
+  const SearchGrid without = buildSearchGrid(costs, { b }, { vase }, SearchGridParams());
+  EXPECT_EQ(without.factorAt(near_vase), 1.0f);  // the hole, with the vase blocked by the robot's radius only
+  vase.keep_out = 0.3;
+  const SearchGrid with = buildSearchGrid(costs, { b }, { vase }, SearchGridParams());
+  EXPECT_FALSE(with.factorAt(near_vase) < kBlocked);
+  EXPECT_EQ(with.factorAt(far_side), 1.0f);
+  EXPECT_EQ(with.objectAt(costs.cellCenter(far_side)), 5u);
+}
+
 TEST(SearchGrid, TooHeavyNeighbourDoesNotCloseTheMovableZone)
 {
   // Perceived footprints of two neighbouring boxes overlap by 0.2 m; the upper one is too heavy. Blocked as a

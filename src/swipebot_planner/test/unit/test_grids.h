@@ -45,19 +45,21 @@ inline MovableObject box(uint32_t id, double x0, double y0, double x1, double y1
   return o;
 }
 
-inline void markLethal(CostGrid* g, const MovableObject& o, double inflate)
+inline void markLethal(CostGrid* g, const MovableObject& o, double inflate, double keep_out = 0.0)
 {
+  // As the costmap paints an object: lethal over its footprint grown by keep_out (a fragile class's margin), and
+  // inscribed for inflate beyond.
   for (int y = 0; y < g->height; ++y)
   {
     for (int x = 0; x < g->width; ++x)
     {
       const double d = distanceToPolygon(g->cellCenter(Cell{ x, y }), o.footprint);
       uint8_t& c = g->cost[static_cast<size_t>(y) * g->width + x];
-      if (d == 0.0)
+      if (d <= keep_out)
       {
         c = kCostLethal;
       }
-      else if (d <= inflate)
+      else if (d <= keep_out + inflate)
       {
         c = std::max<uint8_t>(c, kCostInscribed);
       }
