@@ -9,11 +9,11 @@ import rospy
 import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from geometry_msgs.msg import Point32, PoseStamped, TransformStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 
-from swipebot_msgs.msg import NavigationState, SemanticObjectArray, WheelCurrents
+from swipebot_msgs.msg import NavigationState, SemanticObject, SemanticObjectArray, WheelCurrents
 
 RESOLUTION = 0.05
 SIZE = 100  # cells: 5 m x 5 m, origin (0, 0)
@@ -154,6 +154,39 @@ class TestPlannerNode(unittest.TestCase):
         self.assertTrue(
             self.wait_for(lambda: self.cmds and self.cmds[-1].linear.x == 0.0 and self.cmds[-1].angular.z == 0.0)
         )
+
+    def test_a_fragile_object_is_kept_its_keep_out_away(self):
+        # A glass vase (class 4, keep_out_m 0.3 in semantic_classes.yaml) right on the straight line to the goal, on
+        # a grid with no lethal cell of it: the planner blocks its footprint with the keep-out on top of the robot's
+        # radius, so no plan pose comes nearer than 0.55 m (the robot's radius alone would allow 0.25 m).
+        lo, hi = (1.95, 1.2), (2.05, 1.3)
+        vase = SemanticObject(id=40, class_id=4, class_name="glass_vase", state=SemanticObject.STATE_FRAGILE)
+        vase.footprint.points = [Point32(x=x, y=y) for x, y in ((lo[0], lo[1]), (hi[0], lo[1]), hi, (lo[0], hi[1]))]
+        vase.centroid.x, vase.centroid.y = 2.0, 1.25
+        objects = SemanticObjectArray(objects=[vase])
+        objects.header.frame_id = "map"
+        self.objects_pub.publish(objects)
+        try:
+            rospy.sleep(0.5)
+            with self.lock:
+                del self.plans[:]
+            self.client.send_goal(self.goal(3.0, 1.5))
+            self.assertTrue(self.wait_for(lambda: any(len(p.poses) >= 2 for p in self.plans)), "no /plan")
+            with self.lock:
+                plan = [p for p in self.plans if len(p.poses) >= 2][-1]
+
+            def gap(pose):
+                dx = max(lo[0] - pose.pose.position.x, 0.0, pose.pose.position.x - hi[0])
+                dy = max(lo[1] - pose.pose.position.y, 0.0, pose.pose.position.y - hi[1])
+                return (dx * dx + dy * dy) ** 0.5
+
+            self.assertAlmostEqual(plan.poses[-1].pose.position.x, 3.0, delta=0.1)
+            self.assertGreater(min(gap(p) for p in plan.poses), 0.5)
+        finally:
+            self.client.cancel_goal()
+            self.client.wait_for_result(rospy.Duration(10.0))
+            self.objects_pub.publish(SemanticObjectArray())
+            rospy.sleep(0.5)
 
     def test_goal_in_obstacle_aborts_with_reason(self):
         self.client.send_goal(self.goal(3.75, 3.75))
