@@ -5,6 +5,7 @@
 #define SWIPEBOT_COSTMAP_LAYERS_OBJECT_TRACKER_H
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -104,8 +105,11 @@ private:
   /// Objects of one class, the smaller with less than part_ratio of the larger's camera-hull area,
   /// within part_gap of it, the two within the class's max_size_m (> 0) of each other: one object
   /// seen in pieces (an open-frame trolley's tray or end seen apart from the rest of it). Two
-  /// objects of similar size, or two that do not fit one object's size, stay two.
+  /// objects of similar size, or two that do not fit one object's size, stay two; so do two seen
+  /// in one frame more than part_gap apart (seen_apart_), however near one is pushed to the other.
   bool isPieceOf(const TrackedObject& a, const TrackedObject& b) const;
+  /// Records the pairs of same-class objects seen at stamp_s (both) more than part_gap apart.
+  void noteSeenApart(const std::vector<TrackedObject>& objects, double stamp_s);
   double freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
   /// For each cluster flagged in `unmatched` (no tracked object took it): true when it confirms a new object
   /// (confirm_frames reached, its candidate then removed; times_seen[c] = the candidate's count). The other
@@ -117,6 +121,9 @@ private:
   std::vector<TrackedObject> candidates_;
   const swipebot_msgs::SemanticClasses* classes_{ nullptr };
   std::uint32_t next_id_{ 1 };
+  /// Ids (lower first) of same-class objects once seen in one frame more than part_gap apart: two
+  /// objects, never pieces of one (random:150: a box pushed into a partly seen neighbour took it in).
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen_apart_;
 };
 
 }  // namespace swipebot_costmap_layers

@@ -472,6 +472,7 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     kept.push_back(std::move(obj));
   }
   objects = std::move(kept);
+  noteSeenApart(objects, stamp_s);
   mergeInterpenetrating(objects);
   ++world.epoch;
   if (world.epoch == 0)
@@ -533,8 +534,29 @@ std::vector<bool> ObjectTracker::confirm(const std::vector<Cluster>& clusters, c
   return confirmed;
 }
 
+void ObjectTracker::noteSeenApart(const std::vector<TrackedObject>& objects, double stamp_s)
+{
+  for (std::size_t a = 0; a < objects.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < objects.size(); ++b)
+    {
+      const TrackedObject& p = objects[a];
+      const TrackedObject& q = objects[b];
+      if (p.class_id == q.class_id && p.last_seen_s == stamp_s && q.last_seen_s == stamp_s && !p.observed.empty() &&
+          !q.observed.empty() && hullGap(p.observed, q.observed) > params_.part_gap)
+      {
+        seen_apart_.emplace(std::min(p.id, q.id), std::max(p.id, q.id));
+      }
+    }
+  }
+}
+
 bool ObjectTracker::isPieceOf(const TrackedObject& a, const TrackedObject& b) const
 {
+  if (seen_apart_.count({ std::min(a.id, b.id), std::max(a.id, b.id) }) != 0)
+  {
+    return false;
+  }
   const double max_size = maxSize(a);
   const double area_a = polygonArea(a.observed), area_b = polygonArea(b.observed);
   if (!(max_size > 0.0) || !(std::min(area_a, area_b) < params_.part_ratio * std::max(area_a, area_b)) ||
@@ -818,6 +840,7 @@ void ObjectTracker::clear(WorldModel& world)
 {
   world.objects.clear();
   candidates_.clear();
+  seen_apart_.clear();
 }
 
 }  // namespace swipebot_costmap_layers

@@ -583,6 +583,24 @@ TEST(Tracker, ASmallPieceTouchingAnObjectOfItsClassIsPartOfIt)
   EXPECT_EQ(beyond.objects().size(), 2u);
 }
 
+TEST(Tracker, ABoxPushedIntoAPartlySeenNeighbourDoesNotTakeItIn)
+{
+  // random:150: a box pushed into a neighbour of its class seen only in part (a fifth of its area) took it in as a
+  // piece of itself: one tracked box over both. Seen in one frame more than part_gap apart, they are two objects.
+  TrackerOnly t;
+  const Cluster neighbour = rectCluster(3.0, -0.15, 3.3, 0.15);
+  for (const double x : { 2.0, 2.1, 2.2, 2.3, 2.36 })
+  {
+    t.update({ rectCluster(x, -0.4, x + 0.6, 0.4), neighbour });
+  }
+  ASSERT_EQ(t.objects().size(), 2u);
+  EXPECT_LT(maxX(t.objects()[0].observed), 3.0);
+  // Control: first seen 4 cm apart, as one object's pieces are, they are one.
+  TrackerOnly touching;
+  touching.update({ rectCluster(2.36, -0.4, 2.96, 0.4), neighbour });
+  EXPECT_EQ(touching.objects().size(), 1u);
+}
+
 TEST(Tracker, TwoTracksOfOneObjectMerge)
 {
   // A track born from a partial view (its centroid inside another same-class object's hull) joins
