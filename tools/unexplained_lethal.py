@@ -39,9 +39,8 @@ def distance_to_polygons(points: np.ndarray, polygons) -> np.ndarray:
     return best
 
 
-def unexplained(run_dir: str) -> int:
-    with open(os.path.join(run_dir, "run.json")) as f:
-        record = json.load(f)
+def unexplained(run_dir: str, record: dict) -> int:
+    """Unexplained lethal cells of the run in run_dir, whose run.json holds record."""
     grid = np.load(os.path.join(run_dir, "costmap.npz"))
     rows, cols = np.nonzero(grid["data"] == 100)
     if len(rows) == 0:
@@ -63,7 +62,7 @@ def main(outs: list[str]) -> int:
             if os.path.exists(os.path.join(run_dir, "costmap.npz")):
                 with open(os.path.join(run_dir, "run.json")) as f:
                     record = json.load(f)
-                rows.append((record["scenario"], record["success"], unexplained(run_dir)))
+                rows.append((record["scenario"], record["success"], unexplained(run_dir, record)))
         listed = [r for r in rows if r[2] > LISTED_ABOVE]
         print(
             "%s: %d runs, %d with more than %d unexplained lethal cells (%d of them failed)"
