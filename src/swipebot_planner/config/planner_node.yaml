@@ -83,6 +83,9 @@ push_outcome_frontier: false    # while the goal is unseen, look ahead (what tra
                                 #   planned: a push that runs the object into the narrowing the plan takes opens no way
                                 #   there, and another face's push that does is taken (neither sets it aside nor releases it)
 push_outcome_frontier_min: 0.5  # m of plan past the object's zone that must be seen for that look-ahead
+push_outcome_on_sight: true     # a push decided while the goal was unseen (pushed as planned) is looked ahead again,
+                                #   from where the object is then, once the goal comes into view during it: another
+                                #   face's push that opens a way is taken, or the object is set aside and gone round
 push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, pushes off the faces are looked at too:
                                 #   along the plan's crossing of the object, then from its centroid towards the goal,
                                 #   each if more than this from every face tried (random:54: a box 32 degrees askew in

@@ -161,6 +161,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_unveil", n.push_outcome_unveil);
   get("push_outcome_frontier", n.push_outcome_frontier);
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
+  get("push_outcome_on_sight", n.push_outcome_on_sight);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
   get("push_outcome_soonest", n.push_outcome_soonest);
@@ -428,6 +429,7 @@ void PlannerRos::goalCallback()
   set_aside_.clear();
   way_opens_.clear();
   outcome_released_.clear();
+  blind_.clear();
   other_route_ = 0;
   latched_since_.clear();
   line_ups_.reset();
@@ -1008,6 +1010,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     {
       ROS_INFO("planner: the goal is in unseen space: pushing object %u as planned (looked at again at its next push)",
                id);
+      blind_.insert(id);
       return true;  // not released
     }
     ROS_INFO(
@@ -1175,6 +1178,7 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
         "planner: no push of object %u opens a way to (%.2f, %.2f) (%s): pushing it as planned (looked at again "
         "at its next push; %.0f ms)",
         id, target.x(), target.y(), tried.c_str(), ms);
+    blind_.insert(id);
     return true;  // a verdict on the way to where the plan leaves the seen space neither sets it aside nor releases it
   }
   std::vector<uint32_t> pushed;  // by the cheapest way round it
@@ -1217,6 +1221,51 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       id, tried.c_str(), ms);
   outcome_released_.insert(id);
   return true;
+}
+
+void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot)
+{
+  // Decided while the goal was unseen, the push drives the object on along the plan into what the robot has not seen,
+  // and is looked at again only when it stalls: in most corridors that lost (9 of 12 "no path" failures on 150-199,
+  // sessions 31-32) a blind first push ran the object into a narrowing and jammed it. With the goal in view the
+  // look-ahead can tell a push that opens a way from one that closes it.
+  const uint32_t id = object.id;
+  blind_.erase(id);
+  const auto latched = push_dirs_.find(id);
+  Eigen::Vector2d direction = latched != push_dirs_.end() ? latched->second : Eigen::Vector2d::Zero();
+  if (direction.isZero())
+  {
+    return;  // not lined up by alignPush (pushing along the plan): nothing to look at again
+  }
+  const Eigen::Vector2d was = direction;
+  const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+  if (wayAround(lookAheadWorld(robot, goal), id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
+  {
+    // Pushed this far, the way past it is open already (the look-ahead's pushes start one step on): go round it.
+    ROS_INFO(
+        "planner: the goal came into view while pushing object %u as planned, and the way past it is open: "
+        "going round it",
+        id);
+    way_opens_.erase(id);
+    lined_up_.erase(id);
+    setAside(id);
+    return;
+  }
+  ROS_INFO("planner: the goal came into view while pushing object %u as planned: looking ahead again", id);
+  if (!pushOpensWay(id, robot, &direction))
+  {
+    lined_up_.erase(id);  // set aside (or its way round on trial): the replan goes round it
+    return;
+  }
+  if (direction.dot(was) < 1.0 - 1e-9)
+  {
+    push_dirs_[id] = direction;
+    latched_since_[id] = { direction, ros::Time::now() };
+    lined_up_.erase(id);
+    force_replan_ = true;
+    ROS_INFO("planner: object %u: pushing it (%.2f, %.2f) instead of (%.2f, %.2f)", id, direction.x(), direction.y(),
+             was.x(), was.y());
+  }
 }
 
 void PlannerRos::otherRouteFound(uint32_t id, const char* why)
@@ -1481,8 +1530,13 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       Eigen::Vector2d ahead;
       char why[64];
       const auto opens = way_opens_.find(o->id);
-      if (opens != way_opens_.end() &&
-          (centroid - opens->second.from).dot(opens->second.direction) >= opens->second.distance)
+      if (config_.node.push_outcome_on_sight && blind_.count(o->id) != 0 &&
+          !world_.unseen(Eigen::Vector2d(goal_.pose.position.x, goal_.pose.position.y)))
+      {
+        pushOnSight(*o, robot);
+      }
+      else if (opens != way_opens_.end() &&
+               (centroid - opens->second.from).dot(opens->second.direction) >= opens->second.distance)
       {
         // As far as the look-ahead found the way past it open: go round it rather than drive it on along the plan
         // (into the next gap) -- if the costmap as it is now agrees (what the robot sees on the way changes it, and

@@ -87,7 +87,9 @@ struct NodeParams
   bool push_outcome_unveil = false;      // ... except what tracked objects hide and the goal's neighbourhood
   bool push_outcome_frontier = false;    // while the goal is unseen: look ahead (what tracked objects hide free) to
                                          //   where the plan leaves the seen space instead of pushing as planned
-  double push_outcome_frontier_min = 0.5;     // m of plan past the object's zone that must be seen to look ahead so
+  double push_outcome_frontier_min = 0.5;  // m of plan past the object's zone that must be seen to look ahead so
+  bool push_outcome_on_sight = true;  // a push decided while the goal was unseen (as planned) is looked ahead again,
+                                      //   from where the object is, once the goal comes into view during it
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
@@ -205,6 +207,10 @@ private:
    * pushes nothing else, and a verdict neither sets the object aside nor releases it.
    */
   bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
+  /** Pushing object (pushed as planned while the goal was unseen) with the robot at robot, the goal now in view: the
+   *  push looked ahead again (pushOpensWay) from where the object is; another direction it finds is the push from now
+   *  on (alignPush lines up for it), and one it sets aside is gone round (push_outcome_on_sight). */
+  void pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
   /** The look-ahead of object id found a way past it (why, for the log): an object set aside on trial, whose way round
    *  leads through id (push_outcome_other_route), stays set aside. */
   void otherRouteFound(uint32_t id, const char* why);
@@ -272,6 +278,7 @@ private:
   };
   std::map<uint32_t, WayOpens> way_opens_;  // the current push of each object, as looked ahead
   std::set<uint32_t> outcome_released_;     // pushed as planned (no way round): not looked at again
+  std::set<uint32_t> blind_;                // pushed as planned while the goal was unseen (push_outcome_on_sight)
   uint32_t other_route_ = 0;  // set aside on trial (push_outcome_other_route): kept if the next replan's look-ahead
                               //   finds a way past the object its way round pushes first, else pushed as planned
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal

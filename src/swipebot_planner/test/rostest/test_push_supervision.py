@@ -18,7 +18,10 @@ opens a way, and a dear box 8 fills the upper one, open ahead: the planner goes 
 push_outcome_other_route, and lines up behind box 8 first), or "doorway" (the box stands in front of the door
 of a passage 0.8 m wide and 1.6 m long, in a room: pushed along the plan, through the passage, it opens a way only
 once out of it, after 2.5 m; pushed onto its side, up or down in the room, after 0.75 m: push_outcome_soonest takes
-that push, and the robot lines up beside the box).
+that push, and the robot lines up beside the box), or "on_sight" (the unseen world, with push_peek off: the box is
+pushed as planned, the goal unseen; once the robot pushes it, everything comes into view, and the push looked ahead
+again, push_outcome_on_sight, finds the way above the box open: it is gone round before it stalls, never found too
+heavy).
 """
 
 import math
@@ -43,6 +46,7 @@ BOXES = {
     "wall_to_wall": (2.5, 0.2, 3.0, 2.8),
     "goal_in_box": (2.5, 0.2, 3.0, 2.8),
     "unseen": (2.5, 0.2, 3.0, 1.9),
+    "on_sight": (2.5, 0.2, 3.0, 1.9),
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
     "doorway": (2.5, 1.25, 3.0, 1.75),
 }
@@ -53,7 +57,7 @@ WALLS = {
     "doorway": [(3.0, 0.2, 4.6, 1.1), (3.0, 1.9, 4.6, 2.8)],
 }
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
-UNSEEN_FROM = {"unseen": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown cells (-1)
+UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown (-1)
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
 GOALS = {
     "goal_in_box": (2.9, 1.0),
@@ -189,11 +193,15 @@ class TestPushSupervision(unittest.TestCase):
             nyaw = cls.yaw + w * dt
             nx = cls.x + v * dt * math.cos(nyaw)
             ny = cls.y + v * dt * math.sin(nyaw)
-            # The box does not move: the robot stops where it would press further into it.
-            near = boxes_distance(cls.scenario, nx, ny)
-            pressing = near < ROBOT_RADIUS and near < boxes_distance(cls.scenario, cls.x, cls.y)
+            # The box does not move: the robot stops where it would press further into it, or slides along the
+            # (axis-aligned) face it would press into, as a real robot's rim slides off a corner.
+            pressing = cls.presses(nx, ny)
             if not pressing:
                 cls.x, cls.y = nx, ny
+            elif not cls.presses(nx, cls.y) and abs(nx - cls.x) > 1e-4:
+                cls.x = nx
+            elif not cls.presses(cls.x, ny) and abs(ny - cls.y) > 1e-4:
+                cls.y = ny
             cls.yaw = nyaw
             cls.max_y = max(cls.max_y, cls.y)
             if not cls.path or math.hypot(cls.x - cls.path[-1][0], cls.y - cls.path[-1][1]) >= 0.1:
@@ -222,6 +230,12 @@ class TestPushSupervision(unittest.TestCase):
             cls.currents_pub.publish(currents)
 
     @classmethod
+    def presses(cls, x, y):
+        """Whether the robot's disc moved to (x, y) would press further into a box than it does now."""
+        near = boxes_distance(cls.scenario, x, y)
+        return near < ROBOT_RADIUS and near < boxes_distance(cls.scenario, cls.x, cls.y)
+
+    @classmethod
     def on_cmd(cls, msg):
         with cls.lock:
             cls.cmd = msg
@@ -239,6 +253,8 @@ class TestPushSupervision(unittest.TestCase):
         with cls.lock:
             if not cls.modes or cls.modes[-1] != msg.mode_name:
                 cls.modes.append(msg.mode_name)
+                if cls.scenario == "on_sight" and msg.mode_name == "pushing":
+                    cls.grid = make_grid(cls.heavy, None, cls.scenario)  # the goal comes into view
             if msg.pushed_object_id >= 0 and (not cls.targets or cls.targets[-1] != msg.pushed_object_id):
                 cls.targets.append(msg.pushed_object_id)
 
@@ -333,6 +349,18 @@ class TestPushSupervision(unittest.TestCase):
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the detour above the box")
         with self.lock:
             self.assertLess(math.hypot(self.x - GOAL[0], self.y - GOAL[1]), 0.25)
+
+    def test_a_push_decided_blind_is_looked_at_again_once_the_goal_is_in_view(self):
+        if self.scenario != "on_sight":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, max_y = self.send_goal()
+        self.assertEqual(
+            self.client.get_state(), GoalStatus.SUCCEEDED, "%s / modes %s" % (self.client.get_goal_status_text(), modes)
+        )
+        self.assertIn("pushing", modes, "the box was never pushed (decided blind): the test world did not reveal")
+        # Without push_outcome_on_sight the box is pushed on until it stalls, reported too heavy, and then gone round.
+        self.assertEqual(feedback, [], "the push decided blind went on until the box stalled: modes %s" % modes)
+        self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the way above the box")
 
     def test_a_verdict_that_blocks_the_goal_is_withdrawn_once(self):
         # wall_to_wall: no way round the box. goal_in_box: the same box with the goal in its far half, lethal once
