@@ -1226,9 +1226,10 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
 void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot)
 {
   // Decided while the goal was unseen, the push drives the object on along the plan into what the robot has not seen,
-  // and is looked at again only when it stalls: in most corridors that lost (9 of 12 "no path" failures on 150-199,
-  // sessions 31-32) a blind first push ran the object into a narrowing and jammed it. With the goal in view the
-  // look-ahead can tell a push that opens a way from one that closes it.
+  // and is otherwise looked at again only when it stalls (9 of 12 "no path" failures on 150-199 in sessions 31-32: a
+  // blind first push that ran the object into a narrowing and jammed it). With the goal in view the look-ahead can
+  // tell a push that opens a way from one that closes it; in those failures the goal stayed hidden, so this is for
+  // the pushes whose object stops hiding it (it fired in 13 of the 50 runs of 50-99, session 34).
   const uint32_t id = object.id;
   blind_.erase(id);
   const auto latched = push_dirs_.find(id);
