@@ -135,7 +135,8 @@ class TestPushSupervision(unittest.TestCase):
         cls.heavy = False
         cls.max_y = 0.0
         cls.path = []  # the robot's positions, every 0.1 m
-        cls.grid = make_grid(False, UNSEEN_FROM.get(cls.scenario), cls.scenario)
+        cls.revealed = False  # on_sight: everything in view once the robot pushes
+        cls.grid = make_grid(False, cls.unseen_from(), cls.scenario)
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -230,6 +231,11 @@ class TestPushSupervision(unittest.TestCase):
             cls.currents_pub.publish(currents)
 
     @classmethod
+    def unseen_from(cls):
+        """x (m) from which the costmap is unknown in this scenario, None when it has seen everything."""
+        return None if cls.revealed else UNSEEN_FROM.get(cls.scenario)
+
+    @classmethod
     def presses(cls, x, y):
         """Whether the robot's disc moved to (x, y) would press further into a box than it does now."""
         near = boxes_distance(cls.scenario, x, y)
@@ -246,15 +252,16 @@ class TestPushSupervision(unittest.TestCase):
             cls.feedback.append(msg)
             if msg.object_id == 7 and msg.state in (SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE):
                 cls.heavy = msg.state == SemanticObject.STATE_TOO_HEAVY  # the costmap's answer: lethal, or not
-                cls.grid = make_grid(cls.heavy, UNSEEN_FROM.get(cls.scenario), cls.scenario)
+                cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
 
     @classmethod
     def on_state(cls, msg):
         with cls.lock:
             if not cls.modes or cls.modes[-1] != msg.mode_name:
                 cls.modes.append(msg.mode_name)
-                if cls.scenario == "on_sight" and msg.mode_name == "pushing":
-                    cls.grid = make_grid(cls.heavy, None, cls.scenario)  # the goal comes into view
+                if cls.scenario == "on_sight" and msg.mode_name == "pushing" and not cls.revealed:
+                    cls.revealed = True  # the goal comes into view
+                    cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
             if msg.pushed_object_id >= 0 and (not cls.targets or cls.targets[-1] != msg.pushed_object_id):
                 cls.targets.append(msg.pushed_object_id)
 
