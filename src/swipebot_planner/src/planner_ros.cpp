@@ -982,7 +982,7 @@ PlanningWorld PlannerRos::lookAheadWorld(const Eigen::Vector2d& robot, const Eig
   return config_.node.push_outcome_unveil ? world_.unveiled(robot, &goal, config_.astar.goal_escape_radius) : world_;
 }
 
-bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction)
+bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction, bool keep_open)
 {
   const NodeParams& n = config_.node;
   if (!(n.push_outcome_distance > 0.0) || outcome_released_.count(id) != 0 || !world_.find(id))
@@ -1092,7 +1092,8 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
     const bool stands = !soonest || (movable && prePushFor(*movable, candidate).free);
     char text[112];
     if (outcome.clears() && stands &&
-        (!(n.push_outcome_soonest > 0.0) || outcome.clears_at <= n.push_outcome_soonest + 1e-6))
+        (!(n.push_outcome_soonest > 0.0) || outcome.clears_at <= n.push_outcome_soonest + 1e-6 ||
+         (keep_open && candidate == first)))
     {
       take(candidate, how, outcome.clears_at);
       return true;
@@ -1253,7 +1254,9 @@ void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const 
     return;
   }
   ROS_INFO("planner: the goal came into view while pushing object %u as planned: looking ahead again", id);
-  if (!pushOpensWay(id, robot, &direction))
+  // A push under way that opens a way is kept, however late: another face's that opens one sooner means backing off
+  // and lining up again, mid-push (paper_2, seed 2, session 34: swapped 0.25 m sooner, the box then jammed).
+  if (!pushOpensWay(id, robot, &direction, true))
   {
     lined_up_.erase(id);  // set aside (or its way round on trial): the replan goes round it
     return;

@@ -204,9 +204,10 @@ private:
    * so that the replan goes round it) and the result is false; otherwise it is pushed as planned and not looked at
    * again for this goal. While the goal is unseen it is pushed as planned, or with push_outcome_frontier the way looked
    * for leads to where the plan leaves the seen space (lastSeenOnPath; what tracked objects hide counted as seen) and
-   * pushes nothing else, and a verdict neither sets the object aside nor releases it.
+   * pushes nothing else, and a verdict neither sets the object aside nor releases it. With keep_open a first direction
+   * that opens a way is taken however far it must go (not weighed against later ones, push_outcome_soonest).
    */
-  bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction);
+  bool pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d* direction, bool keep_open = false);
   /** Pushing object (pushed as planned while the goal was unseen) with the robot at robot, the goal now in view: the
    *  push looked ahead again (pushOpensWay) from where the object is; another direction it finds is the push from now
    *  on (alignPush lines up for it), and one it sets aside is gone round (push_outcome_on_sight). */
