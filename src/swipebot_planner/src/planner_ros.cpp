@@ -1263,13 +1263,18 @@ void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const 
   }
   if (direction.dot(was) < 1.0 - 1e-9)
   {
-    push_dirs_[id] = direction;
-    latched_since_[id] = { direction, ros::Time::now() };
-    lined_up_.erase(id);
-    force_replan_ = true;
+    switchPush(id, direction);
     ROS_INFO("planner: object %u: pushing it (%.2f, %.2f) instead of (%.2f, %.2f)", id, direction.x(), direction.y(),
              was.x(), was.y());
   }
+}
+
+void PlannerRos::switchPush(uint32_t id, const Eigen::Vector2d& direction)
+{
+  push_dirs_[id] = direction;
+  latched_since_[id] = { direction, ros::Time::now() };
+  lined_up_.erase(id);
+  force_replan_ = true;
 }
 
 void PlannerRos::otherRouteFound(uint32_t id, const char* why)
@@ -1341,10 +1346,7 @@ bool PlannerRos::redirectPush(const swipebot_msgs::SemanticObject& object, const
   // choose again took the side the plan leans to instead, and with the robot still heading the old way the next
   // cycle redirected again: random:93 (session 19) flipped between the two sides 14 times in 0.9 s, next to a vase
   // the robot then touched.
-  push_dirs_[object.id] = other;
-  latched_since_[object.id] = { other, ros::Time::now() };
-  lined_up_.erase(object.id);
-  force_replan_ = true;
+  switchPush(object.id, other);
   ROS_INFO("planner: object %u %s, pushing it (%.2f, %.2f) instead", object.id, why, other.x(), other.y());
   return true;
 }

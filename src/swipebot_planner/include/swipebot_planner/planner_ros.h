@@ -212,6 +212,9 @@ private:
    *  push looked ahead again (pushOpensWay) from where the object is; another direction it finds is the push from now
    *  on (alignPush lines up for it), and one it sets aside is gone round (push_outcome_on_sight). */
   void pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
+  /** Object id is pushed along direction (unit) from now on, latched anew: alignPush lines up for it at the next
+   *  replan, which is due (redirectPush, pushOnSight). */
+  void switchPush(uint32_t id, const Eigen::Vector2d& direction);
   /** The look-ahead of object id found a way past it (why, for the log): an object set aside on trial, whose way round
    *  leads through id (push_outcome_other_route), stays set aside. */
   void otherRouteFound(uint32_t id, const char* why);
