@@ -36,6 +36,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 # no ROS header even though the directory list above is shared with the ROS ring).
 add_library(${PROJECT_NAME}_core
   src/astar_planner.cpp
+  src/look_recovery.cpp
   src/path_tools.cpp
   src/pure_pursuit.cpp
   src/push_outcome.cpp
@@ -73,6 +74,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_astar ${PROJECT_NAME}_core)
   catkin_add_gtest(${PROJECT_NAME}_test_controller test/unit/test_controller.cpp)
   target_link_libraries(${PROJECT_NAME}_test_controller ${PROJECT_NAME}_core)
+  catkin_add_gtest(${PROJECT_NAME}_test_look_recovery test/unit/test_look_recovery.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_look_recovery ${PROJECT_NAME}_core)
   catkin_add_gtest(${PROJECT_NAME}_test_push_outcome test/unit/test_push_outcome.cpp)
   target_link_libraries(${PROJECT_NAME}_test_push_outcome ${PROJECT_NAME}_core)
   catkin_add_gtest(${PROJECT_NAME}_test_rotate_recovery test/unit/test_rotate_recovery.cpp)

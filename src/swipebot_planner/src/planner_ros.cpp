@@ -105,7 +105,7 @@ std::string NodeParams::validate() const
 std::string PlannerConfig::validate() const
 {
   for (const std::string& reason : { node.validate(), grid.validate(), astar.validate(), pursuit.validate(),
-                                     supervisor.validate(), rotate_recovery.validate() })
+                                     supervisor.validate(), rotate_recovery.validate(), look_recovery.validate() })
   {
     if (!reason.empty())
     {
@@ -224,6 +224,14 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("rotate_recovery_speed", r.speed);
   get("rotate_recovery_angle", r.angle);
   get("rotate_recovery_distance", r.distance);
+  LookRecoveryParams& l = c.look_recovery;
+  get("look_recovery", l.enabled);
+  get("look_recovery_crossing_factor", l.crossing_factor);
+  get("look_recovery_view_distance", l.view_distance);
+  get("look_recovery_looked_radius", l.looked_radius);
+  get("look_recovery_max_looks", l.max_looks);
+  get("look_recovery_dwell", l.dwell);
+  get("look_recovery_timeout", l.timeout);
   std::string classes_path = ros::package::getPath("swipebot_msgs") + "/config/semantic_classes.yaml";
   get("semantic_classes", classes_path);
   for (const swipebot_msgs::SemanticClass& cls : swipebot_msgs::SemanticClasses::loadFile(classes_path).classes())
@@ -438,6 +446,8 @@ void PlannerRos::goalCallback()
   heavy_verdicts_.reset();
   peek_.reset();
   peeked_.clear();
+  look_.reset();
+  looked_at_.clear();
   force_replan_ = true;
   last_failure_.clear();
   ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
@@ -858,6 +868,63 @@ bool PlannerRos::continuePeek(const Eigen::Vector2d& robot)
     return true;
   }
   return false;
+}
+
+bool PlannerRos::startLook(const Eigen::Vector2d& robot)
+{
+  const LookRecoveryParams& p = config_.look_recovery;
+  if (!p.enabled || static_cast<int>(looked_at_.size()) >= p.max_looks)
+  {
+    return false;
+  }
+  const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
+  const SearchGrid relaxed = relaxedGrid(world_, looked_at_, p);
+  Path way;
+  approach_planner_.invalidate();  // its cached search is of grid_
+  const PlanStatus status = planPath(&approach_planner_, relaxed, robot, goal, &way);
+  approach_planner_.invalidate();
+  ObstacleView view;
+  if (status != PlanStatus::kSuccess || !obstacleView(world_, relaxed, way, p, &view))
+  {
+    ROS_INFO("planner: no obstacle on a way to the goal left to look at (%zu looked at)", looked_at_.size());
+    return false;
+  }
+  look_ = Look{ view.look, view.from, ros::Time::now(), ros::Time() };
+  last_failure_ = std::string(toString(last_status_)) + ": looking at what closes the way";
+  ROS_WARN("planner: %s: the obstacle at (%.2f, %.2f), from (%.2f, %.2f) (look %zu of at most %d)",
+           toString(last_status_), view.look.x(), view.look.y(), view.from.x(), view.from.y(), looked_at_.size() + 1,
+           p.max_looks);
+  return continueLook(robot);
+}
+
+bool PlannerRos::continueLook(const Eigen::Vector2d& robot)
+{
+  if ((ros::Time::now() - look_->since).toSec() > config_.look_recovery.timeout)
+  {
+    endLook("look_recovery_timeout");
+    return false;
+  }
+  Path path{ robot, look_->from };
+  if ((robot - look_->from).norm() > config_.pursuit.goal_tolerance &&
+      (planPath(&approach_planner_, robot, look_->from, &path) != PlanStatus::kSuccess ||
+       (path.back() - look_->from).norm() > config_.pursuit.goal_tolerance))
+  {
+    endLook("no way there any more");
+    return false;
+  }
+  path_ = std::move(path);
+  pursuit_.setPath(path_);
+  plan_pub_.publish(toMsg(path_, config_.node.global_frame, ros::Time::now()));
+  return true;
+}
+
+void PlannerRos::endLook(const char* how)
+{
+  ROS_INFO("planner: looked at the obstacle at (%.2f, %.2f) (%s)", look_->look.x(), look_->look.y(), how);
+  looked_at_.push_back(look_->look);
+  look_.reset();
+  force_replan_ = true;
+  failing_since_ = ros::Time();  // the failure patience anew: the costmap takes in what the camera saw
 }
 
 double PlannerRos::turnInPlace(double error) const
@@ -1444,6 +1511,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       rotate_recovery_.stop();
       ROS_INFO("planner: a path again after turning %.0f degrees in place", rotate_recovery_.turned() * 180.0 / M_PI);
     }
+    if (last_status_ == PlanStatus::kSuccess && look_)
+    {
+      endLook("a path again");
+    }
     if (last_status_ != PlanStatus::kSuccess)
     {
       path_.clear();
@@ -1455,9 +1526,9 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       const bool immediate = last_status_ == PlanStatus::kGoalOffMap;
       plan_failed = immediate || (now - failing_since_).toSec() >= config_.node.failure_patience;
       const bool blocked = last_status_ == PlanStatus::kNoPath || last_status_ == PlanStatus::kGoalOccupied;
-      if (rotate_recovery_.active())
+      if (rotate_recovery_.active() || (look_ && continueLook(robot)))
       {
-        plan_failed = false;  // still looking round
+        plan_failed = false;  // still looking round, or on the way to look at what closes the way
       }
       else if (plan_failed && last_status_ == PlanStatus::kNoPath && rotate_recovery_.available(robot))
       {
@@ -1471,6 +1542,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         failing_since_ = ros::Time();
       }
       else if (plan_failed && blocked && retryHeavy(now, last_status_))
+      {
+        plan_failed = false;
+        failing_since_ = ros::Time();
+      }
+      else if (plan_failed && last_status_ == PlanStatus::kNoPath && startLook(robot))
       {
         plan_failed = false;
         failing_since_ = ros::Time();
@@ -1806,6 +1882,24 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     else
     {
       endPeek("looked");
+    }
+  }
+  else if (look_ && !decision_.stop && (robot - look_->from).norm() <= config_.pursuit.goal_tolerance)
+  {
+    // Where to look from: face the obstacle in place (the disc sweeps nothing new), hold while the camera's frames
+    // reach the costmap, then plan afresh.
+    const double error = turnTo(look_->look - robot, pose.yaw);
+    if (look_->facing.isZero() && std::abs(error) > config_.pursuit.yaw_tolerance)
+    {
+      cmd.angular = turnInPlace(error);
+    }
+    else if (look_->facing.isZero())
+    {
+      look_->facing = now;
+    }
+    else if ((now - look_->facing).toSec() >= config_.look_recovery.dwell)
+    {
+      endLook("looked");
     }
   }
   else if (!decision_.stop && !path_.empty())

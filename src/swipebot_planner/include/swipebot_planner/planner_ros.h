@@ -23,6 +23,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/look_recovery.h"
 #include "swipebot_planner/path_tools.h"
 #include "swipebot_planner/pure_pursuit.h"
 #include "swipebot_planner/push_outcome.h"
@@ -115,6 +116,7 @@ struct PlannerConfig
   PurePursuitParams pursuit;
   SupervisorParams supervisor;
   RotateRecoveryParams rotate_recovery;
+  LookRecoveryParams look_recovery;
   std::map<uint8_t, double> keep_out;  // m by class id: keep_out_m of the fragile classes (~semantic_classes)
   std::string validate() const;
 };
@@ -242,6 +244,15 @@ private:
                 double* length);
   /** The look past peek_'s object is over (how says why, for the log): it is pushed as decided from now on. */
   void endPeek(const char* how);
+  /** No path, the turn in place spent: drive to look at the obstacle that closes the way (look_recovery): the first
+   *  lethal cell of the relaxed way to the goal (relaxedGrid, obstacleView), none looked at this goal. True (path_
+   *  leads to where to look from) when a look starts. */
+  bool startLook(const Eigen::Vector2d& robot);
+  /** At a failed replan during a look: path_ to where to look from again and true; false when the look ended
+   *  (look_recovery_timeout, no way there any more). */
+  bool continueLook(const Eigen::Vector2d& robot);
+  /** The look is over (how says why, for the log): its obstacle counts as looked at, and a replan is due. */
+  void endLook(const char* how);
   /** The angular speed that turns the robot on the spot by error (rad), as the pursuit turns on the spot. */
   double turnInPlace(double error) const;
   /** No path is left, or the goal lies in an obstacle (status says which; an object found too heavy beside the
@@ -309,6 +320,15 @@ private:
   PurePursuit pursuit_;
   PushSupervisor supervisor_;
   RotateRecovery rotate_recovery_;  // a turn in place to look round before a goal aborts for want of a path
+  struct Look
+  {
+    Eigen::Vector2d look;  // the obstacle cell faced
+    Eigen::Vector2d from;  // robot centre there
+    ros::Time since;
+    ros::Time facing;  // zero until the robot faces it at from
+  };
+  std::optional<Look> look_;                // a drive to look at the obstacle that closes the way (look_recovery)
+  std::vector<Eigen::Vector2d> looked_at_;  // this goal's obstacles looked at (lethal in later relaxed searches)
 
   std::optional<CostGrid> costs_;
   std::vector<swipebot_msgs::SemanticObject> objects_;

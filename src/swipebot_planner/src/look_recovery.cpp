@@ -1,0 +1,136 @@
+#include "swipebot_planner/look_recovery.h"
+
+#include <cmath>
+
+namespace swipebot_planner
+{
+std::string LookRecoveryParams::validate() const
+{
+  if (!(crossing_factor >= 1.0) || !std::isfinite(crossing_factor))
+  {
+    return "look_recovery_crossing_factor must be >= 1";
+  }
+  if (!(view_distance >= 0.0) || !std::isfinite(view_distance) || !(looked_radius >= 0.0) ||
+      !std::isfinite(looked_radius))
+  {
+    return "look_recovery_view_distance and look_recovery_looked_radius must be >= 0";
+  }
+  if (max_looks < 0)
+  {
+    return "look_recovery_max_looks must be >= 0";
+  }
+  if (!(dwell >= 0.0) || !std::isfinite(dwell) || !(timeout > 0.0) || !std::isfinite(timeout))
+  {
+    return "look_recovery_dwell must be >= 0, look_recovery_timeout > 0";
+  }
+  return "";
+}
+
+namespace
+{
+bool closed(uint8_t cost)
+{
+  return cost == kCostInscribed || cost == kCostLethal;
+}
+}  // namespace
+
+SearchGrid relaxedGrid(const PlanningWorld& world, const std::vector<Eigen::Vector2d>& looked,
+                       const LookRecoveryParams& params)
+{
+  CostGrid costs = world.costs;
+  std::vector<bool> relaxed(costs.cost.size(), false);
+  for (int y = 0; y < costs.height; ++y)
+  {
+    for (int x = 0; x < costs.width; ++x)
+    {
+      const Cell c{ x, y };
+      const size_t i = static_cast<size_t>(y) * costs.width + x;
+      if (!closed(costs.cost[i]))
+      {
+        continue;
+      }
+      const Eigen::Vector2d centre = costs.cellCenter(c);
+      bool seen = false;
+      for (const Eigen::Vector2d& p : looked)
+      {
+        seen = seen || (centre - p).norm() <= params.looked_radius;
+      }
+      if (!seen)
+      {
+        costs.cost[i] = kCostMaxNonLethal;
+        relaxed[i] = true;
+      }
+    }
+  }
+  // Tracked objects that are blocked (fragile with their keep-out, too heavy, set aside) are rasterised over these
+  // costs as blocked: they stay blocked. Unknown cells are priced as a crossing too: else the way crosses a wall into
+  // the unseen space beyond it and round (random:167's second look was at a corridor wall).
+  SearchGrid grid = buildSearchGrid(costs, world.movable, world.blocked, world.params, world.heavy);
+  for (int y = 0; y < grid.height; ++y)
+  {
+    for (int x = 0; x < grid.width; ++x)
+    {
+      const Cell c{ x, y };
+      float& factor = grid.factor[grid.index(c)];
+      const size_t i = static_cast<size_t>(y) * grid.width + x;
+      if ((relaxed[i] || world.costs.cost[i] == kCostUnknown) && factor < kBlocked)
+      {
+        factor *= static_cast<float>(params.crossing_factor);
+      }
+    }
+  }
+  grid.version = SearchGrid::nextVersion();
+  return grid;
+}
+
+bool obstacleView(const PlanningWorld& world, const SearchGrid& relaxed, const Path& path,
+                  const LookRecoveryParams& params, ObstacleView* view)
+{
+  if (path.empty())
+  {
+    return false;
+  }
+  // The path sampled every quarter cell, from the robot on.
+  Path samples{ path.front() };
+  const double step = 0.25 * world.costs.resolution;
+  for (size_t k = 1; k < path.size(); ++k)
+  {
+    const Eigen::Vector2d d = path[k] - path[k - 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
+    for (int i = 1; i <= n; ++i)
+    {
+      samples.push_back(path[k - 1] + d * (static_cast<double>(i) / n));
+    }
+  }
+  size_t entry = samples.size();  // the first sample in a lethal, inscribed or zone cell
+  for (size_t k = 0; k < samples.size(); ++k)
+  {
+    Cell c;
+    if (!world.costs.worldToCell(samples[k], &c))
+    {
+      return false;
+    }
+    const bool in_zone = relaxed.zoneAt(c) != 0;
+    if (entry == samples.size() && (closed(world.costs.at(c)) || in_zone))
+    {
+      entry = k;
+    }
+    if (entry != samples.size() && world.costs.at(c) == kCostLethal && !in_zone)
+    {
+      view->look = world.costs.cellCenter(c);
+      view->from = samples.front();
+      for (size_t j = entry; j-- > 0;)
+      {
+        if ((samples[j] - view->look).norm() >= params.view_distance)
+        {
+          view->from = samples[j];
+          break;
+        }
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace swipebot_planner

@@ -1,0 +1,152 @@
+// The look recovery's relaxed search and view point: where to look at the obstacle that closes the way (ROS-free).
+#include <gtest/gtest.h>
+
+#include "swipebot_planner/astar_planner.h"
+#include "swipebot_planner/look_recovery.h"
+#include "test_grids.h"
+
+using namespace swipebot_planner;
+using namespace swipebot_planner::test;
+
+namespace
+{
+const Eigen::Vector2d kRobot(0.5, 1.25), kGoal(5.5, 1.25);
+
+/** The corridor() closed at x 3.0..3.2 by an obstacle the costmap knows only as lethal cells (no tracked object),
+ *  inflated by the robot's radius. */
+PlanningWorld closedCorridor()
+{
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  markLethal(&world.costs, box(0, 3.0, 0.0, 3.2, 2.5, 0.0), 0.25);
+  return world;
+}
+
+/** A* on grid from start to goal; the cell centres, from start itself, in *path. */
+PlanStatus plan(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path)
+{
+  AStarPlanner planner;
+  const PlanResult result = planner.plan(grid, start, goal);
+  if (result.status == PlanStatus::kSuccess)
+  {
+    *path = cellsToPath(grid, result.cells);
+    path->front() = start;
+  }
+  return result.status;
+}
+}  // namespace
+
+TEST(LookRecovery, TheRelaxedWayCrossesTheObstacleAndIsLookedAtFromAMetreShortOfIt)
+{
+  const PlanningWorld world = closedCorridor();
+  const LookRecoveryParams params;
+  Path path;
+  ASSERT_EQ(plan(buildSearchGrid(world.costs, {}, {}, world.params), kRobot, kGoal, &path), PlanStatus::kNoPath)
+      << "the planner's own grid is closed";
+  const SearchGrid relaxed = relaxedGrid(world, {}, params);
+  ASSERT_EQ(plan(relaxed, kRobot, kGoal, &path), PlanStatus::kSuccess) << "the relaxed search crosses it";
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxed, path, params, &view));
+  EXPECT_GE(view.look.x(), 3.0);
+  EXPECT_LE(view.look.x(), 3.05) << "the first lethal cell the way crosses, not one past it";
+  EXPECT_NEAR(view.look.y(), 1.25, 0.5);
+  EXPECT_NEAR((view.from - view.look).norm(), params.view_distance, 0.05) << "a metre short of it";
+  EXPECT_LT(view.from.x(), 2.75) << "outside the obstacle's inscribed cells";
+  Path there;
+  EXPECT_EQ(plan(buildSearchGrid(world.costs, {}, {}, world.params), kRobot, view.from, &there), PlanStatus::kSuccess)
+      << "the view point is open in the planner's own grid";
+}
+
+TEST(LookRecovery, ARobotNearerThanTheViewDistanceLooksFromWhereItStands)
+{
+  const PlanningWorld world = closedCorridor();
+  const LookRecoveryParams params;
+  const Eigen::Vector2d robot(2.4, 1.25);
+  Path path;
+  const SearchGrid relaxed = relaxedGrid(world, {}, params);
+  ASSERT_EQ(plan(relaxed, robot, kGoal, &path), PlanStatus::kSuccess);
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxed, path, params, &view));
+  EXPECT_EQ(view.from, robot);
+}
+
+TEST(LookRecovery, AnObstacleLookedAtStaysClosed)
+{
+  const PlanningWorld world = closedCorridor();
+  LookRecoveryParams params;
+  params.looked_radius = 0.5;
+  std::vector<Eigen::Vector2d> looked;
+  for (double y = 0.0; y <= 2.5; y += 0.4)
+  {
+    looked.emplace_back(3.1, y);  // the whole obstacle (and the walls beside it) looked at
+  }
+  Path path;
+  EXPECT_EQ(plan(relaxedGrid(world, looked, params), kRobot, kGoal, &path), PlanStatus::kNoPath);
+  // Control: one look at its middle leaves its ends to cross and look at next, away from the first.
+  ASSERT_EQ(plan(relaxedGrid(world, { Eigen::Vector2d(3.1, 1.25) }, params), kRobot, kGoal, &path),
+            PlanStatus::kSuccess);
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxedGrid(world, { Eigen::Vector2d(3.1, 1.25) }, params), path, params, &view));
+  EXPECT_GT((view.look - Eigen::Vector2d(3.1, 1.25)).norm(), params.looked_radius);
+}
+
+TEST(LookRecovery, AFragileObjectStaysBlocked)
+{
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  MovableObject vases = box(7, 3.0, 0.0, 3.2, 2.5, 0.0);  // fragile, tracked: classified, never crossed
+  vases.keep_out = 0.3;
+  markLethal(&world.costs, vases, 0.25, vases.keep_out);
+  const LookRecoveryParams params;
+  Path path;
+  ASSERT_EQ(plan(relaxedGrid(world, {}, params), kRobot, kGoal, &path), PlanStatus::kSuccess)
+      << "control: untracked, the same cells are crossed";
+  world.blocked = { vases };
+  EXPECT_EQ(plan(relaxedGrid(world, {}, params), kRobot, kGoal, &path), PlanStatus::kNoPath);
+}
+
+TEST(LookRecovery, TheRelaxedWayKeepsToTheSeenSpaceRatherThanCrossAWallIntoTheUnseen)
+{
+  // The corridor with unseen space above its top wall (as the costmap has it beyond a wall), closed by a 1 m thick
+  // obstacle: over the wall and round through the unseen costs less than through the obstacle at the crossing price
+  // alone.
+  PlanningWorld world;
+  const CostGrid lane = corridor(6.0);
+  world.costs = lane;
+  world.costs.height = lane.height + 30;
+  world.costs.cost.resize(static_cast<size_t>(world.costs.width) * world.costs.height, kCostUnknown);
+  world.params.allow_unknown = true;
+  markLethal(&world.costs, box(0, 3.0, 0.0, 4.0, 2.3, 0.0), 0.25);
+  const LookRecoveryParams params;
+  Path path;
+  const SearchGrid relaxed = relaxedGrid(world, {}, params);
+  ASSERT_EQ(plan(relaxed, kRobot, kGoal, &path), PlanStatus::kSuccess);
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxed, path, params, &view));
+  EXPECT_LE(view.look.y(), 2.25) << "the obstacle in the lane, not the wall above it";
+  EXPECT_NEAR(view.look.x(), 3.0, 0.05);
+  for (const Eigen::Vector2d& p : path)
+  {
+    EXPECT_LE(p.y(), 2.5) << "the way stays in the corridor";
+  }
+}
+
+TEST(LookRecovery, ParamsValidate)
+{
+  LookRecoveryParams p;
+  EXPECT_EQ(p.validate(), "");
+  p.crossing_factor = 0.5;
+  EXPECT_NE(p.validate(), "");
+  p = LookRecoveryParams();
+  p.max_looks = -1;
+  EXPECT_NE(p.validate(), "");
+  p = LookRecoveryParams();
+  p.timeout = 0.0;
+  EXPECT_NE(p.validate(), "");
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
