@@ -21,7 +21,9 @@ once out of it, after 2.5 m; pushed onto its side, up or down in the room, after
 that push, and the robot lines up beside the box), or "on_sight" (the unseen world, with push_peek off: the box is
 pushed as planned, the goal unseen; once the robot pushes it, everything comes into view, and the push looked ahead
 again, push_outcome_on_sight, finds the way above the box open: it is gone round before it stalls, never found too
-heavy).
+heavy), or "look" (the wall_to_wall box, 1.5 m ahead of the robot, is only lethal cells in the costmap -- no object --
+until the robot sees it from within LOOK_RANGE, facing it: the camera's view of a box the LIDAR alone had marked.
+With no path, the look recovery drives the robot nearer to look at it; classified, it is approached and pushed).
 """
 
 import math
@@ -47,6 +49,7 @@ BOXES = {
     "goal_in_box": (2.5, 0.2, 3.0, 2.8),
     "unseen": (2.5, 0.2, 3.0, 1.9),
     "on_sight": (2.5, 0.2, 3.0, 1.9),
+    "look": (2.5, 0.2, 3.0, 2.8),
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
     "doorway": (2.5, 1.25, 3.0, 1.75),
 }
@@ -67,6 +70,8 @@ GOALS = {
 GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
 LIMIT = 8.0
+LOOK_RANGE = 1.2  # m from the box, facing it within LOOK_HALF_ANGLE (rad): "look" classifies it
+LOOK_HALF_ANGLE = 0.5
 
 
 def rect_distance(rect, x, y):
@@ -136,7 +141,9 @@ class TestPushSupervision(unittest.TestCase):
         cls.max_y = 0.0
         cls.path = []  # the robot's positions, every 0.1 m
         cls.revealed = False  # on_sight: everything in view once the robot pushes
-        cls.grid = make_grid(False, cls.unseen_from(), cls.scenario)
+        cls.hidden = cls.scenario == "look"  # the box not classified yet: lethal cells, no object
+        cls.nearest = math.inf  # the robot's nearest approach to the box while it was hidden
+        cls.grid = make_grid(cls.hidden, cls.unseen_from(), cls.scenario)
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -173,7 +180,7 @@ class TestPushSupervision(unittest.TestCase):
         msg.header.frame_id = "map"
         msg.header.stamp = rospy.Time.now()
         state = SemanticObject.STATE_TOO_HEAVY if cls.heavy else SemanticObject.STATE_MOVABLE
-        msg.objects = [cls.box(7, BOX, 1.0, state)]
+        msg.objects = [] if cls.hidden else [cls.box(7, BOX, 1.0, state)]
         second = SECOND_BOX.get(cls.scenario)
         if second:
             msg.objects.append(cls.box(8, second[0], second[1], SemanticObject.STATE_MOVABLE))
@@ -205,6 +212,8 @@ class TestPushSupervision(unittest.TestCase):
                 cls.y = ny
             cls.yaw = nyaw
             cls.max_y = max(cls.max_y, cls.y)
+            if cls.hidden:
+                cls.look_at_box()
             if not cls.path or math.hypot(cls.x - cls.path[-1][0], cls.y - cls.path[-1][1]) >= 0.1:
                 cls.path.append((cls.x, cls.y))
             now = rospy.Time.now()
@@ -234,6 +243,17 @@ class TestPushSupervision(unittest.TestCase):
     def unseen_from(cls):
         """x (m) from which the costmap is unknown in this scenario, None when it has seen everything."""
         return None if cls.revealed else UNSEEN_FROM.get(cls.scenario)
+
+    @classmethod
+    def look_at_box(cls):
+        """look: the box is classified (an object, movable) once the robot is within LOOK_RANGE of it, facing it."""
+        near = box_distance(cls.x, cls.y)
+        cls.nearest = min(cls.nearest, near)
+        nx, ny = min(max(cls.x, BOX[0]), BOX[2]), min(max(cls.y, BOX[1]), BOX[3])  # the box's nearest point
+        bearing = math.atan2(ny - cls.y, nx - cls.x)
+        if near <= LOOK_RANGE and abs(math.remainder(bearing - cls.yaw, 2.0 * math.pi)) <= LOOK_HALF_ANGLE:
+            cls.hidden = False
+            cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
 
     @classmethod
     def presses(cls, x, y):
@@ -368,6 +388,30 @@ class TestPushSupervision(unittest.TestCase):
         # Without push_outcome_on_sight the box is pushed on until it stalls, reported too heavy, and then gone round.
         self.assertEqual(feedback, [], "the push decided blind went on until the box stalled: modes %s" % modes)
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the way above the box")
+
+    def test_an_obstacle_that_closes_the_way_is_driven_to_and_looked_at(self):
+        if self.scenario != "look":
+            self.skipTest("scenario " + self.scenario)
+        self.start_goal()
+        deadline = rospy.Time.now() + rospy.Duration(60.0)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                if 7 in self.targets:
+                    break
+            rospy.sleep(0.05)
+        self.client.cancel_goal()
+        with self.lock:
+            pose = "robot at (%.2f, %.2f, %.2f)" % (self.x, self.y, self.yaw)
+            where = "%s, nearest %.2f m to the box while hidden, modes %s, status '%s'" % (
+                pose,
+                self.nearest,
+                self.modes,
+                self.client.get_goal_status_text(),
+            )
+            hidden, targets = self.hidden, list(self.targets)
+        # Without the look recovery the robot turns in place where it starts, 1.5 m off, and the goal aborts "no path".
+        self.assertFalse(hidden, "never near enough, facing it, to classify the box: " + where)
+        self.assertIn(7, targets, "the box, classified, was not approached to be pushed: " + where)
 
     def test_a_verdict_that_blocks_the_goal_is_withdrawn_once(self):
         # wall_to_wall: no way round the box. goal_in_box: the same box with the goal in its far half, lethal once
