@@ -1,6 +1,8 @@
 #include "swipebot_planner/look_recovery.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace swipebot_planner
 {
@@ -102,8 +104,11 @@ bool obstacleView(const PlanningWorld& world, const SearchGrid& relaxed, const P
       samples.push_back(path[k - 1] + d * (static_cast<double>(i) / n));
     }
   }
-  size_t entry = samples.size();  // the first sample in a lethal, inscribed or zone cell
-  for (size_t k = 0; k < samples.size(); ++k)
+  const size_t none = samples.size();
+  size_t entry = none;   // the first sample in a lethal, inscribed or zone cell
+  size_t closes = none;  // the first in a lethal or inscribed cell outside any zone
+  std::optional<Cell> look;
+  for (size_t k = 0; k < samples.size() && !look; ++k)
   {
     Cell c;
     if (!world.costs.worldToCell(samples[k], &c))
@@ -111,26 +116,50 @@ bool obstacleView(const PlanningWorld& world, const SearchGrid& relaxed, const P
       return false;
     }
     const bool in_zone = relaxed.zoneAt(c) != 0;
-    if (entry == samples.size() && (closed(world.costs.at(c)) || in_zone))
+    if (entry == none && (closed(world.costs.at(c)) || in_zone))
     {
       entry = k;
     }
-    if (entry != samples.size() && world.costs.at(c) == kCostLethal && !in_zone)
+    if (closes == none && closed(world.costs.at(c)) && !in_zone)
     {
-      view->look = world.costs.cellCenter(c);
-      view->from = samples.front();
-      for (size_t j = entry; j-- > 0;)
-      {
-        if ((samples[j] - view->look).norm() >= params.view_distance)
-        {
-          view->from = samples[j];
-          break;
-        }
-      }
-      return true;
+      closes = k;
+    }
+    if (entry != none && world.costs.at(c) == kCostLethal && !in_zone)
+    {
+      look = c;
     }
   }
-  return false;
+  if (!look && closes != none)
+  {
+    // Through a gap narrower than the robot: inscribed cells close it, no lethal one lies on the way. What closes it
+    // is the lethal cell nearest to where the way enters them.
+    double best = std::numeric_limits<double>::infinity();
+    const std::vector<Eigen::Vector2d> entered{ samples[closes] };
+    forEachCellNear(world.costs, entered, params.looked_radius,
+                    [&](const Cell& c, double d)
+                    {
+                      if (world.costs.at(c) == kCostLethal && relaxed.zoneAt(c) == 0 && d < best)
+                      {
+                        best = d;
+                        look = c;
+                      }
+                    });
+  }
+  if (!look)
+  {
+    return false;
+  }
+  view->look = world.costs.cellCenter(*look);
+  view->from = samples.front();
+  for (size_t j = entry; j-- > 0;)
+  {
+    if ((samples[j] - view->look).norm() >= params.view_distance)
+    {
+      view->from = samples[j];
+      break;
+    }
+  }
+  return true;
 }
 
 }  // namespace swipebot_planner

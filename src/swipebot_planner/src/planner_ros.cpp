@@ -886,7 +886,8 @@ bool PlannerRos::startLook(const Eigen::Vector2d& robot)
   ObstacleView view;
   if (status != PlanStatus::kSuccess || !obstacleView(world_, relaxed, way, p, &view))
   {
-    ROS_INFO("planner: no obstacle on a way to the goal left to look at (%zu looked at)", looked_at_.size());
+    ROS_INFO("planner: no obstacle on a way to the goal left to look at (%zu looked at; relaxed search: %s)",
+             looked_at_.size(), status == PlanStatus::kSuccess ? "no lethal cell on it" : toString(status));
     return false;
   }
   look_ = Look{ view.look, view.from, ros::Time::now(), ros::Time() };

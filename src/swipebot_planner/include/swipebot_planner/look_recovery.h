@@ -48,10 +48,11 @@ struct ObstacleView
 
 /**
  * Along path (planned on relaxed = relaxedGrid(world, ...) from the robot at path.front()): the first lethal cell of
- * world.costs it crosses outside any object zone, and the point of the path before its first lethal, inscribed or
- * zone cell that lies view_distance from it, or the nearest to that the path has before that cell (path.front()
- * when the robot starts inside one). That prefix is open in the planner's own grid. False when the path crosses no
- * such lethal cell.
+ * world.costs it crosses outside any object zone -- or, where it crosses only inscribed cells (a gap narrower than
+ * the robot), the lethal cell within looked_radius nearest to where it enters them -- and the point of the path
+ * before its first lethal, inscribed or zone cell that lies view_distance from it, or the nearest to that the path
+ * has before that cell (path.front() when the robot starts inside one). That prefix is open in the planner's own
+ * grid. False when there is no such lethal cell.
  */
 bool obstacleView(const PlanningWorld& world, const SearchGrid& relaxed, const Path& path,
                   const LookRecoveryParams& params, ObstacleView* view);

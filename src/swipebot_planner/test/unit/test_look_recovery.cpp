@@ -131,6 +131,27 @@ TEST(LookRecovery, TheRelaxedWayKeepsToTheSeenSpaceRatherThanCrossAWallIntoTheUn
   }
 }
 
+TEST(LookRecovery, AGapNarrowerThanTheRobotIsLookedAtWhereTheWayEntersIt)
+{
+  // Two obstacles (lethal cells only) leave a 0.3 m gap: its inscribed cells close it, no lethal cell lies on the way
+  // through its middle. What closes it is the lethal cell beside it.
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  markLethal(&world.costs, box(0, 3.0, 0.0, 3.2, 1.1, 0.0), 0.25);
+  markLethal(&world.costs, box(0, 3.0, 1.4, 3.2, 2.5, 0.0), 0.25);
+  const LookRecoveryParams params;
+  Path path;
+  ASSERT_EQ(plan(buildSearchGrid(world.costs, {}, {}, world.params), kRobot, kGoal, &path), PlanStatus::kNoPath);
+  const SearchGrid relaxed = relaxedGrid(world, {}, params);
+  ASSERT_EQ(plan(relaxed, kRobot, kGoal, &path), PlanStatus::kSuccess);
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxed, path, params, &view));
+  EXPECT_GE(view.look.x(), 3.0);
+  EXPECT_LE(view.look.x(), 3.2);
+  EXPECT_TRUE(view.look.y() <= 1.1 + 0.03 || view.look.y() >= 1.4 - 0.03) << view.look.transpose();
+  EXPECT_NEAR(view.look.y(), 1.25, 0.3) << "beside the gap";
+}
+
 TEST(LookRecovery, ParamsValidate)
 {
   LookRecoveryParams p;
