@@ -878,13 +878,17 @@ bool PlannerRos::startLook(const Eigen::Vector2d& robot)
     return false;
   }
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
-  const SearchGrid relaxed = relaxedGrid(world_, looked_at_, p);
+  // The planner's own grid parameters: world_'s are the look-ahead's, whose unknown cells are blocked
+  // (push_outcome_seen_only), and a goal in unseen space would be "in an obstacle" to the relaxed search.
+  PlanningWorld world = world_;
+  world.params = config_.grid;
+  const SearchGrid relaxed = relaxedGrid(world, looked_at_, p);
   Path way;
   approach_planner_.invalidate();  // its cached search is of grid_
   const PlanStatus status = planPath(&approach_planner_, relaxed, robot, goal, &way);
   approach_planner_.invalidate();
   ObstacleView view;
-  if (status != PlanStatus::kSuccess || !obstacleView(world_, relaxed, way, p, &view))
+  if (status != PlanStatus::kSuccess || !obstacleView(world, relaxed, way, p, &view))
   {
     ROS_INFO("planner: no obstacle on a way to the goal left to look at (%zu looked at; relaxed search: %s)",
              looked_at_.size(), status == PlanStatus::kSuccess ? "no lethal cell on it" : toString(status));

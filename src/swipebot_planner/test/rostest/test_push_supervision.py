@@ -22,8 +22,9 @@ that push, and the robot lines up beside the box), or "on_sight" (the unseen wor
 pushed as planned, the goal unseen; once the robot pushes it, everything comes into view, and the push looked ahead
 again, push_outcome_on_sight, finds the way above the box open: it is gone round before it stalls, never found too
 heavy), or "look" (the wall_to_wall box, 1.5 m ahead of the robot, is only lethal cells in the costmap -- no object --
-until the robot sees it from within LOOK_RANGE, facing it: the camera's view of a box the LIDAR alone had marked.
-With no path, the look recovery drives the robot nearer to look at it; classified, it is approached and pushed).
+until the robot sees it from within LOOK_RANGE, facing it: the camera's view of a box the LIDAR alone had marked;
+everything past its front face is unknown, the goal there. With no path, the look recovery drives the robot nearer
+to look at it; classified, it is approached and pushed).
 """
 
 import math
@@ -60,7 +61,8 @@ WALLS = {
     "doorway": [(3.0, 0.2, 4.6, 1.1), (3.0, 1.9, 4.6, 2.8)],
 }
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
-UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0}  # x (m) from which no sensor has looked: the costmap's unknown (-1)
+# x (m) from which no sensor has looked: the costmap's unknown (-1)
+UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0, "look": 3.0}
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
 GOALS = {
     "goal_in_box": (2.9, 1.0),
