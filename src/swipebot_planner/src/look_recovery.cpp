@@ -132,18 +132,20 @@ bool obstacleView(const PlanningWorld& world, const SearchGrid& relaxed, const P
   if (!look && closes != none)
   {
     // Through a gap narrower than the robot: inscribed cells close it, no lethal one lies on the way. What closes it
-    // is the lethal cell nearest to where the way enters them.
+    // is the lethal cell nearest to where the way enters them that the relaxed search may cross (not one looked at
+    // already, nor a blocked object's).
     double best = std::numeric_limits<double>::infinity();
     const std::vector<Eigen::Vector2d> entered{ samples[closes] };
-    forEachCellNear(world.costs, entered, params.looked_radius,
-                    [&](const Cell& c, double d)
-                    {
-                      if (world.costs.at(c) == kCostLethal && relaxed.zoneAt(c) == 0 && d < best)
-                      {
-                        best = d;
-                        look = c;
-                      }
-                    });
+    forEachCellNear(
+        world.costs, entered, params.looked_radius,
+        [&](const Cell& c, double d)
+        {
+          if (world.costs.at(c) == kCostLethal && relaxed.zoneAt(c) == 0 && relaxed.factorAt(c) < kBlocked && d < best)
+          {
+            best = d;
+            look = c;
+          }
+        });
   }
   if (!look)
   {

@@ -150,6 +150,12 @@ TEST(LookRecovery, AGapNarrowerThanTheRobotIsLookedAtWhereTheWayEntersIt)
   EXPECT_LE(view.look.x(), 3.2);
   EXPECT_TRUE(view.look.y() <= 1.1 + 0.03 || view.look.y() >= 1.4 - 0.03) << view.look.transpose();
   EXPECT_NEAR(view.look.y(), 1.25, 0.3) << "beside the gap";
+  // Looked at, the gap's side is not looked at again: the next look is elsewhere.
+  const SearchGrid again = relaxedGrid(world, { view.look }, params);
+  ASSERT_EQ(plan(again, kRobot, kGoal, &path), PlanStatus::kSuccess);
+  ObstacleView next;
+  ASSERT_TRUE(obstacleView(world, again, path, params, &next));
+  EXPECT_GT((next.look - view.look).norm(), params.looked_radius) << next.look.transpose();
 }
 
 TEST(LookRecovery, ParamsValidate)
