@@ -295,6 +295,15 @@ class TestPushSupervision(unittest.TestCase):
         goal.target_pose.pose.orientation.w = 1.0
         self.client.send_goal(goal)
 
+    def wait_until(self, predicate, seconds):
+        """Polls predicate() (called under the lock) until it holds or seconds of ROS time have passed."""
+        deadline = rospy.Time.now() + rospy.Duration(seconds)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                if predicate():
+                    return
+            rospy.sleep(0.05)
+
     def send_goal(self):
         self.start_goal()
         finished = self.client.wait_for_result(rospy.Duration(90.0))
@@ -326,15 +335,10 @@ class TestPushSupervision(unittest.TestCase):
         if self.scenario != "two_lanes":
             self.skipTest("scenario " + self.scenario)
         self.start_goal()
-        deadline = rospy.Time.now() + rospy.Duration(30.0)
-        while rospy.Time.now() < deadline:
-            with self.lock:
-                targets, modes = list(self.targets), list(self.modes)
-            if targets:
-                break
-            rospy.sleep(0.05)
+        self.wait_until(lambda: self.targets, 30.0)
         self.client.cancel_goal()
         with self.lock:
+            targets, modes = list(self.targets), list(self.modes)
             where = "robot at (%.2f, %.2f), modes %s, objects %s" % (self.x, self.y, modes, targets)
         self.assertTrue(targets, "no object approached within 30 s: " + where)
         self.assertEqual(targets[0], 8, "box 7 (no push of it opens a way) approached before box 8: " + where)
@@ -395,12 +399,7 @@ class TestPushSupervision(unittest.TestCase):
         if self.scenario != "look":
             self.skipTest("scenario " + self.scenario)
         self.start_goal()
-        deadline = rospy.Time.now() + rospy.Duration(60.0)
-        while rospy.Time.now() < deadline:
-            with self.lock:
-                if 7 in self.targets:
-                    break
-            rospy.sleep(0.05)
+        self.wait_until(lambda: 7 in self.targets, 60.0)
         self.client.cancel_goal()
         with self.lock:
             pose = "robot at (%.2f, %.2f, %.2f)" % (self.x, self.y, self.yaw)
