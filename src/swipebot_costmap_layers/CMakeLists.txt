@@ -41,6 +41,7 @@ add_dependencies(${PROJECT_NAME}_core ${catkin_EXPORTED_TARGETS})
 # Layer plugins, one per file, exported with PLUGINLIB_EXPORT_CLASS (layer_plugins.xml).
 add_library(${PROJECT_NAME}_plugins
   src/plugins/action_cost_layer.cpp
+  src/plugins/background_layer.cpp
   src/plugins/inflation_layer.cpp
   src/plugins/movable_layer.cpp
   src/plugins/static_layer.cpp

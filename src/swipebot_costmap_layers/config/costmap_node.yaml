@@ -81,6 +81,7 @@ plugins:
   - {name: unmovable_layer, type: "swipebot_costmap_layers::UnmovableLayer"}
   - {name: movable_layer, type: "swipebot_costmap_layers::MovableLayer"}
   - {name: action_cost_layer, type: "swipebot_costmap_layers::ActionCostLayer"}
+  - {name: background_layer, type: "swipebot_costmap_layers::BackgroundLayer"}
   - {name: inflation_layer, type: "swipebot_costmap_layers::InflationLayer"}
 
 static_layer:             # published on /costmap/static
@@ -102,6 +103,10 @@ movable_layer:            # published on /costmap/movable
 
 action_cost_layer:        # published on /costmap/action_cost (min(98, round(2 x seconds)); too heavy 100)
   enabled: true
+
+background_layer:         # published on /costmap/background: 100 where the camera saw the background class standing
+  enabled: true           #   (walls, furniture; no object). Writes nothing into the master grid: the planner's
+                          #   look recovery reads it (a seen wall is not worth a look)
 
 inflation_layer:
   enabled: true

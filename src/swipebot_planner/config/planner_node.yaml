@@ -216,6 +216,8 @@ look_recovery: true
 look_recovery_crossing_factor: 10.0  # a crossed cell's step factor, x the max non-lethal cost's
 look_recovery_view_distance: 1.0     # m: looked at from the point of that way this far short of the obstacle
 look_recovery_looked_radius: 0.5     # m round an obstacle looked at: lethal in later searches
+look_recovery_wall_radius: 0.1       # m round a cell the camera saw as background (/costmap/background: a wall):
+                                     #   its lethal cells stay lethal, no look is spent on a wall; < 0: not used
 look_recovery_max_looks: 3           # per goal
 look_recovery_dwell: 1.5             # s facing it there
 look_recovery_timeout: 20.0          # s: a look not done by then is given up

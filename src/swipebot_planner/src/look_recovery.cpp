@@ -17,6 +17,10 @@ std::string LookRecoveryParams::validate() const
   {
     return "look_recovery_view_distance and look_recovery_looked_radius must be >= 0";
   }
+  if (!std::isfinite(wall_radius))
+  {
+    return "look_recovery_wall_radius must be finite (< 0: the background grid is not used)";
+  }
   if (max_looks < 0)
   {
     return "look_recovery_max_looks must be >= 0";
@@ -34,20 +38,58 @@ bool closed(uint8_t cost)
 {
   return cost == kCostInscribed || cost == kCostLethal;
 }
+
+/** Cells of costs within radius of a lethal cell of background (same geometry): the walls the camera has seen. */
+std::vector<bool> nearWalls(const CostGrid& costs, const CostGrid& background, double radius)
+{
+  std::vector<bool> near(costs.cost.size(), false);
+  const int r = static_cast<int>(std::floor(radius / costs.resolution + 1e-9));
+  for (int y = 0; y < background.height; ++y)
+  {
+    for (int x = 0; x < background.width; ++x)
+    {
+      if (background.cost[static_cast<size_t>(y) * background.width + x] != kCostLethal)
+      {
+        continue;
+      }
+      for (int dy = -r; dy <= r; ++dy)
+      {
+        for (int dx = -r; dx <= r; ++dx)
+        {
+          const int nx = x + dx, ny = y + dy;
+          if (dx * dx + dy * dy <= r * r && nx >= 0 && ny >= 0 && nx < costs.width && ny < costs.height)
+          {
+            near[static_cast<size_t>(ny) * costs.width + nx] = true;
+          }
+        }
+      }
+    }
+  }
+  return near;
+}
+
+bool sameGeometry(const GridGeometry& a, const GridGeometry& b)
+{
+  return a.width == b.width && a.height == b.height && std::abs(a.resolution - b.resolution) < 1e-9 &&
+         std::abs(a.origin_x - b.origin_x) < 1e-6 && std::abs(a.origin_y - b.origin_y) < 1e-6;
+}
 }  // namespace
 
 SearchGrid relaxedGrid(const PlanningWorld& world, const std::vector<Eigen::Vector2d>& looked,
-                       const LookRecoveryParams& params)
+                       const LookRecoveryParams& params, const CostGrid* background)
 {
   CostGrid costs = world.costs;
   std::vector<bool> relaxed(costs.cost.size(), false);
+  const std::vector<bool> wall = background && params.wall_radius >= 0.0 && sameGeometry(*background, costs)
+                                     ? nearWalls(costs, *background, params.wall_radius)
+                                     : std::vector<bool>(costs.cost.size(), false);
   for (int y = 0; y < costs.height; ++y)
   {
     for (int x = 0; x < costs.width; ++x)
     {
       const Cell c{ x, y };
       const size_t i = static_cast<size_t>(y) * costs.width + x;
-      if (!closed(costs.cost[i]))
+      if (!closed(costs.cost[i]) || (wall[i] && costs.cost[i] == kCostLethal))
       {
         continue;
       }

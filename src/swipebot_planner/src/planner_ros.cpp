@@ -229,6 +229,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("look_recovery_crossing_factor", l.crossing_factor);
   get("look_recovery_view_distance", l.view_distance);
   get("look_recovery_looked_radius", l.looked_radius);
+  get("look_recovery_wall_radius", l.wall_radius);
   get("look_recovery_max_looks", l.max_looks);
   get("look_recovery_dwell", l.dwell);
   get("look_recovery_timeout", l.timeout);
@@ -333,6 +334,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, const PlannerConfig& config)
   feedback_pub_ = nh_.advertise<swipebot_msgs::ObjectFeedback>("costmap/object_feedback", 10);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   costmap_sub_ = nh_.subscribe("costmap/combined", 1, &PlannerRos::costmapCallback, this);
+  if (config_.look_recovery.enabled && config_.look_recovery.wall_radius >= 0.0)
+  {
+    background_sub_ = nh_.subscribe("costmap/background", 1, &PlannerRos::backgroundCallback, this);
+  }
   objects_sub_ = nh_.subscribe("costmap/objects", 1, &PlannerRos::objectsCallback, this);
   odom_sub_ = nh_.subscribe("odom", 5, &PlannerRos::odomCallback, this);
   currents_sub_ = nh_.subscribe("wheel_currents", 5, &PlannerRos::currentsCallback, this);
@@ -363,6 +368,24 @@ void PlannerRos::costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
   costs_ = std::move(grid);
   last_costmap_ = ros::Time::now();
   grid_dirty_ = true;
+}
+
+void PlannerRos::backgroundCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg)
+{
+  CostGrid grid;
+  std::string reason;
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != config_.node.global_frame)
+  {
+    reason = "frame '" + msg->header.frame_id + "', expected '" + config_.node.global_frame + "'";
+  }
+  if (!reason.empty() || !fromMsg(*msg, &grid, &reason))
+  {
+    ROS_ERROR_THROTTLE(5.0, "planner: ignoring the background grid (the look recovery takes no wall as seen): %s",
+                       reason.c_str());
+    background_.reset();
+    return;
+  }
+  background_ = std::move(grid);
 }
 
 void PlannerRos::objectsCallback(const swipebot_msgs::SemanticObjectArray::ConstPtr& msg)
@@ -882,7 +905,8 @@ bool PlannerRos::startLook(const Eigen::Vector2d& robot)
   // (push_outcome_seen_only), and a goal in unseen space would be "in an obstacle" to the relaxed search.
   PlanningWorld world = world_;
   world.params = config_.grid;
-  const SearchGrid relaxed = relaxedGrid(world, looked_at_, p);
+  // A background grid of another geometry than the costmap's is left out by relaxedGrid (no wall taken as seen).
+  const SearchGrid relaxed = relaxedGrid(world, looked_at_, p, background_ ? &*background_ : nullptr);
   Path way;
   approach_planner_.invalidate();  // its cached search is of grid_
   const PlanStatus status = planPath(&approach_planner_, relaxed, robot, goal, &way);

@@ -5,7 +5,8 @@
 //   Statistical Outlier Removal on the voxels (downsample first: SOR on 300k raw points is far
 //   too slow) -> Euclidean clustering per class -> one Cluster per object with a convex hull
 //   (extended away from the camera to min_footprint_depth: the far side is hidden).
-// Background points inside the band (walls, furniture) are left to the LIDAR.
+// Background points inside the band (walls, furniture) are left to the LIDAR as obstacles; their cells are
+// remembered in world.background as part of the environment (BackgroundLayer publishes them).
 #ifndef SWIPEBOT_COSTMAP_LAYERS_CLOUD_PIPELINE_H
 #define SWIPEBOT_COSTMAP_LAYERS_CLOUD_PIPELINE_H
 
@@ -94,6 +95,7 @@ struct CloudStats
   std::size_t low_confidence{ 0 };
   std::size_t too_close{ 0 };  ///< fragile-class points nearer than min_fragile_range
   std::size_t floor{ 0 };
+  std::size_t background{ 0 };     ///< background-class points inside the height band (walls: world.background)
   std::size_t object_points{ 0 };  ///< object-class points inside the height band
   std::size_t voxels{ 0 };
   std::size_t voxels_after_sor{ 0 };
@@ -108,7 +110,8 @@ public:
   void configure(const CloudPipelineParams& params, const swipebot_msgs::SemanticClasses& classes);
 
   /// Runs the pipeline on one cloud. `cloud_to_map` maps cloud-frame points to the map frame;
-  /// floor cells are written into world.free_epoch (current epoch) using `grid`'s geometry.
+  /// floor cells are written into world.free_epoch (current epoch) and background cells of the band into
+  /// world.background, using `grid`'s geometry.
   /// The view must pass check(). Returns this frame's clusters.
   std::vector<Cluster> process(const CloudView& cloud, const Eigen::Isometry3f& cloud_to_map, const CostmapGrid& grid,
                                WorldModel& world, CloudStats* stats = nullptr);

@@ -61,6 +61,10 @@ struct WorldModel
   /// disc) since the last tracker update; lidar_free_epoch[cell] == epoch: crossed by a LIDAR ray.
   std::vector<std::uint32_t> free_epoch;
   std::vector<std::uint32_t> lidar_free_epoch;
+  /// background[cell] == 1: the camera's last look into this cell's obstacle height band saw the background class
+  /// standing there (a wall, furniture: part of the environment, not an object to push); 0 when it saw an object
+  /// class there since, or never saw the band here. Kept across updates (BackgroundLayer publishes it).
+  std::vector<std::uint8_t> background;
   std::uint32_t epoch{ 1 };
   Point2 robot;  ///< base_link position
   bool robot_valid{ false };
@@ -72,11 +76,12 @@ struct WorldModel
   {
     return free_epoch[index] == epoch || (lidar && lidar_free_epoch[index] == epoch);
   }
-  /// Both evidence grids, sized to the map and cleared.
+  /// The evidence grids (free and background), sized to the map and cleared.
   void resetFreeEvidence(std::size_t cells)
   {
     free_epoch.assign(cells, 0);
     lidar_free_epoch.assign(cells, 0);
+    background.assign(cells, 0);
   }
   /// True when (x, y) lies within robot_radius of the robot (its own footprint: never an obstacle).
   bool inRobotFootprint(double x, double y) const

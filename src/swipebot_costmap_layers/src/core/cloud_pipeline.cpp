@@ -374,6 +374,7 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
   const int sx = grid.sizeX();
   const int sy = grid.sizeY();
   const std::uint32_t epoch = world.epoch;
+  const std::size_t cells = static_cast<std::size_t>(sx) * static_cast<std::size_t>(sy);
 
   const std::uint8_t* p = cloud.data;
   for (std::size_t k = 0; k < cloud.num_points; ++k, p += cloud.point_step)
@@ -416,8 +417,23 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
       }
       continue;
     }
-    if (mz > z_hi || kind < kKindObject)
+    if (mz > z_hi)
     {
+      continue;
+    }
+    const auto bi = fastFloor((mx - ox) * inv_res);
+    const auto bj = fastFloor((my - oy) * inv_res);
+    const bool on_grid = bi >= 0 && bj >= 0 && bi < sx && bj < sy && world.background.size() == cells;
+    const std::size_t cell = on_grid ? static_cast<std::size_t>(bj) * sx + bi : 0;
+    if (kind == kKindBackground)
+    {
+      // Background standing in the band: a wall or furniture. Left to the LIDAR as an obstacle; remembered as part
+      // of the environment, not an object (world.background).
+      ++stats.background;
+      if (on_grid)
+      {
+        world.background[cell] = 1;
+      }
       continue;
     }
     if (kind == kKindFragile && d2 < near2)
@@ -436,6 +452,10 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
     }
     // Per-class voxel grid: the class is part of the voxel key, so classes never mix.
     ++stats.object_points;
+    if (on_grid)
+    {
+      world.background[cell] = 0;  // an object stands here now
+    }
     const std::uint64_t ix = static_cast<std::uint64_t>(fastFloor(mx * inv_leaf) + (1 << 19)) & 0xFFFFF;
     const std::uint64_t iy = static_cast<std::uint64_t>(fastFloor(my * inv_leaf) + (1 << 19)) & 0xFFFFF;
     const std::uint64_t iz = static_cast<std::uint64_t>(fastFloor(mz * inv_leaf) + (1 << 15)) & 0xFFFF;

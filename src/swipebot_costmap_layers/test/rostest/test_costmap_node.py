@@ -60,7 +60,7 @@ def static_tf():
 
 
 def scene_points():
-    """Map-frame points with labels: the box's top and front faces (1) and the floor around it (0)."""
+    """Map-frame points with labels: the box's top and front faces (1), the floor around it and the wall's face (0)."""
     x0, y0, x1, y1, h = BOX
     xs, ys = np.meshgrid(np.arange(x0, x1, 0.01), np.arange(y0, y1, 0.01))
     top = np.stack([xs.ravel(), ys.ravel(), np.full(xs.size, h)], axis=1)
@@ -70,8 +70,10 @@ def scene_points():
     floor = np.stack([fx.ravel(), fy.ravel(), np.zeros(fx.size)], axis=1)
     inside = (floor[:, 0] >= x0 - 0.02) & (floor[:, 0] <= x1 + 0.3) & (np.abs(floor[:, 1]) <= y1 + 0.02)
     floor = floor[~inside]  # hidden under and behind the box
-    pts = np.concatenate([top, front, floor])
-    labels = np.concatenate([np.ones(len(top) + len(front), np.uint32), np.zeros(len(floor), np.uint32)])
+    wz, wy = np.meshgrid(np.arange(0.05, 0.6, 0.02), np.arange(0.4, 1.0, 0.02))
+    wall = np.stack([np.full(wz.size, WALL_X), wy.ravel(), wz.ravel()], axis=1)  # beside the box's shadow
+    pts = np.concatenate([top, front, floor, wall])
+    labels = np.concatenate([np.ones(len(top) + len(front), np.uint32), np.zeros(len(floor) + len(wall), np.uint32)])
     return pts, labels
 
 
@@ -140,7 +142,7 @@ class TestCostmapNode(unittest.TestCase):
         cls.tf_pub.publish(static_tf())
         cls.cloud_pub = rospy.Publisher("/segmentation/points", PointCloud2, queue_size=1)
         cls.scan_pub = rospy.Publisher("/scan", LaserScan, queue_size=1)
-        for name in ("static", "movable", "unmovable", "action_cost", "combined"):
+        for name in ("static", "movable", "unmovable", "action_cost", "background", "combined"):
             rospy.Subscriber("/costmap/" + name, OccupancyGrid, cls.keep, callback_args=name)
         rospy.Subscriber("/costmap/objects", SemanticObjectArray, cls.keep, callback_args="objects")
         cls.timer = rospy.Timer(rospy.Duration(0.2), cls.feed)
@@ -170,7 +172,7 @@ class TestCostmapNode(unittest.TestCase):
         return "objects" in s and len(s["objects"].objects) == 1 and "combined" in s
 
     def test_1_layers_and_objects(self):
-        layers = ("static", "movable", "action_cost")
+        layers = ("static", "movable", "action_cost", "background")
         # The cloud and the scan arrive on their own topics: wait for a costmap that has both (the box seen,
         # the wall's LIDAR hits marked), not just the first one with the box. Each layer's grid is its own topic
         # too: wait until the movable and action-cost grids have the box (a fresh clone's make test once held an
@@ -182,6 +184,7 @@ class TestCostmapNode(unittest.TestCase):
                 and cell(s["combined"], WALL_X + 0.01, 0.5) == 100
                 and cell(s["movable"], 1.8, 0.0) > 0
                 and cell(s["action_cost"], 1.8, 0.0) > 0
+                and cell(s["background"], WALL_X + 0.01, 0.5) == 100
             ),
             "layers, the box in each and the wall's LIDAR hits",
         )
@@ -204,6 +207,11 @@ class TestCostmapNode(unittest.TestCase):
         self.assertTrue(1 <= cell(combined, 1.61, 0.0) <= 98, "LIDAR hits on the box are explained")
         self.assertEqual(cell(combined, WALL_X + 0.01, 0.5), 100, "unexplained LIDAR hits are lethal")
         self.assertEqual(cell(s["static"], WALL_X + 0.01, 0.5), 100)
+        # The camera saw the wall's face as background: a wall, no object (the planner's look recovery skips it).
+        # The box and the wall's part in its shadow are not background; the master grid is the other layers'.
+        self.assertEqual(cell(s["background"], WALL_X + 0.01, 0.5), 100)
+        self.assertEqual(cell(s["background"], 1.61, 0.0), 0, "the box is an object")
+        self.assertEqual(cell(s["background"], WALL_X + 0.01, 0.0), 0, "not seen by the camera")
         self.assertNotEqual(cell(combined, 0.0, 0.0), 100, "the robot's own cell")
         # The grids and the objects arrive separately (maybe from consecutive updates): +-1.
         self.assertAlmostEqual(cell(s["action_cost"], 1.8, 0.0), min(98, round(obj.push_cost * 2)), delta=1)

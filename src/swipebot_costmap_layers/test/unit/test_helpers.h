@@ -1,4 +1,4 @@
-// Shared fixtures of the core gtests: a SemanticCostmap with the five layers and synthetic scenes.
+// Shared fixtures of the core gtests: a SemanticCostmap with the six layers and synthetic scenes.
 #ifndef SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
 #define SWIPEBOT_COSTMAP_LAYERS_TEST_HELPERS_H
 
@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "../../bench/synthetic_scene.h"
+#include "swipebot_costmap_layers/background_layer.h"
 #include "swipebot_costmap_layers/inflation_layer.h"
 #include "swipebot_costmap_layers/object_layers.h"
 #include "swipebot_costmap_layers/semantic_costmap.h"
@@ -41,6 +42,7 @@ struct Stack
     costmap.addLayer(unmovable, "unmovable_layer", none);
     costmap.addLayer(movable, "movable_layer", none);
     costmap.addLayer(action, "action_cost_layer", none);
+    costmap.addLayer(background, "background_layer", none);
     costmap.addLayer(inflation, "inflation_layer", none);
   }
   /// Renders the scene's camera view (320x240, like the system tests) and feeds it.
@@ -94,6 +96,7 @@ struct Stack
   std::shared_ptr<UnmovableLayer> unmovable = std::make_shared<UnmovableLayer>();
   std::shared_ptr<MovableLayer> movable = std::make_shared<MovableLayer>();
   std::shared_ptr<ActionCostLayer> action = std::make_shared<ActionCostLayer>();
+  std::shared_ptr<BackgroundLayer> background = std::make_shared<BackgroundLayer>();
   std::shared_ptr<InflationLayer> inflation = std::make_shared<InflationLayer>();
   double stamp{ 0.0 };
 };

@@ -63,6 +63,39 @@ TEST(StaticLayer, UnknownLidarHitsAreLethalAndInflated)
   EXPECT_EQ(s.static_layer->grid()->cost(160, 200), kLethalObstacle);  // (3.02, 0.0) in /costmap/static
 }
 
+TEST(BackgroundLayer, AWallTheCameraSawIsBackgroundAnObjectIsNot)
+{
+  test::Stack s;
+  synthetic::Scene scene;
+  scene.boxes = { wall(3.01, -1.0, 3.1, 1.0), box(1.6, -0.2, 2.0, 0.2, 0.3) };
+  CloudStats stats;
+  s.see(scene, &stats);
+  s.scan(scene);
+  s.costmap.update();
+  EXPECT_GT(stats.background, 0u);
+  const CostmapGrid& g = *s.background->grid();
+  const auto at = [&](double x, double y)
+  {
+    int i, j;
+    g.worldToMap(x, y, i, j);
+    return g.cost(i, j);
+  };
+  EXPECT_EQ(at(3.02, 0.6), kLethalObstacle);  // the wall's face beside the box's shadow
+  EXPECT_EQ(at(1.62, 0.0), kFreeSpace);       // the box's face: an object
+  EXPECT_EQ(at(1.0, 0.0), kFreeSpace);        // floor
+  // The master grid is the other layers': the wall is lethal through the LIDAR, the box is movable.
+  EXPECT_EQ(s.cost(3.02, 0.6), kLethalObstacle);
+  EXPECT_LT(s.cost(1.8, 0.0), kInscribedInflatedObstacle);
+
+  // The same cells seen as an object since (a mislabel, or an object standing there now) are no wall any more.
+  synthetic::Scene later;
+  later.boxes = { box(3.01, 0.4, 3.3, 0.8, 0.3) };
+  s.see(later);
+  s.costmap.update();
+  EXPECT_EQ(at(3.02, 0.6), kFreeSpace);
+  EXPECT_EQ(at(3.02, -0.6), kLethalObstacle);  // the rest of the wall, not seen again, stays
+}
+
 TEST(StaticLayer, LidarHitsOnARecognisedObjectAreExplained)
 {
   test::Stack s;

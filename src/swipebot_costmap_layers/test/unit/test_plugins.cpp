@@ -13,10 +13,11 @@ using namespace swipebot_costmap_layers;
 TEST(Plugins, EveryLayerLoadsByItsName)
 {
   pluginlib::ClassLoader<Layer> loader("swipebot_costmap_layers", "swipebot_costmap_layers::Layer");
-  const std::vector<std::string> names{ "swipebot_costmap_layers::StaticLayer", "swipebot_costmap_layers::MovableLayer",
-                                        "swipebot_costmap_layers::UnmovableLayer",
-                                        "swipebot_costmap_layers::ActionCostLayer",
-                                        "swipebot_costmap_layers::InflationLayer" };
+  const std::vector<std::string> names{
+    "swipebot_costmap_layers::StaticLayer",     "swipebot_costmap_layers::MovableLayer",
+    "swipebot_costmap_layers::UnmovableLayer",  "swipebot_costmap_layers::ActionCostLayer",
+    "swipebot_costmap_layers::BackgroundLayer", "swipebot_costmap_layers::InflationLayer"
+  };
   EXPECT_EQ(loader.getDeclaredClasses().size(), names.size());
   for (const std::string& name : names)
   {

@@ -24,6 +24,8 @@ struct LookRecoveryParams
                                   //   non-lethal cost's: the detour a crossing is worth
   double view_distance = 1.0;     // m: the robot looks from the point of the way that far short of the obstacle
   double looked_radius = 0.5;     // m: cells this near an obstacle looked at stay lethal in later relaxed searches
+  double wall_radius = 0.1;       // m: lethal cells this near one the camera saw as background (a wall: the
+                                  //   costmap's /costmap/background) stay lethal; < 0: that grid is not used
   int max_looks = 3;              // per goal
   double dwell = 1.5;             // s facing the obstacle at the view point (camera frames, track confirmation)
   double timeout = 20.0;          // s: a look not done by then is given up
@@ -35,10 +37,14 @@ struct LookRecoveryParams
  * the max non-lethal cost's step factor, but for those within looked_radius of a point of looked (obstacles looked at
  * already, still lethal) and the cells buildSearchGrid blocks for a tracked object (fragile, too heavy, set aside):
  * classified, those are what they are. Unknown cells the planner may enter cost crossing_factor times their step
- * factor too: the way keeps to the seen space, not over a wall into the unseen beyond it.
+ * factor too: the way keeps to the seen space, not over a wall into the unseen beyond it. With background (the
+ * costmap's background grid: lethal where the camera saw the background class standing, on world.costs' geometry;
+ * ignored when the geometry differs or params.wall_radius < 0), lethal cells within wall_radius of a lethal
+ * background cell stay lethal too: a wall the camera has seen is no object to find (10 of the 12 looks of session
+ * 35's failures were at corridor walls).
  */
 SearchGrid relaxedGrid(const PlanningWorld& world, const std::vector<Eigen::Vector2d>& looked,
-                       const LookRecoveryParams& params);
+                       const LookRecoveryParams& params, const CostGrid* background = nullptr);
 
 struct ObstacleView
 {

@@ -142,6 +142,7 @@ private:
   using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
 
   void costmapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void backgroundCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void objectsCallback(const swipebot_msgs::SemanticObjectArray::ConstPtr& msg);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void currentsCallback(const swipebot_msgs::WheelCurrents::ConstPtr& msg);
@@ -272,7 +273,7 @@ private:
   ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber costmap_sub_, objects_sub_, odom_sub_, currents_sub_, simple_goal_sub_;
+  ros::Subscriber costmap_sub_, background_sub_, objects_sub_, odom_sub_, currents_sub_, simple_goal_sub_;
   ros::Publisher cmd_pub_, plan_pub_, state_pub_, marker_pub_, feedback_pub_, action_goal_pub_;
   std::unique_ptr<ActionServer> server_;
   ros::Timer timer_;
@@ -331,6 +332,7 @@ private:
   std::vector<Eigen::Vector2d> looked_at_;  // this goal's obstacles looked at (lethal in later relaxed searches)
 
   std::optional<CostGrid> costs_;
+  std::optional<CostGrid> background_;  // /costmap/background: where the camera saw walls (look_recovery_wall_radius)
   std::vector<swipebot_msgs::SemanticObject> objects_;
   std::map<uint32_t, MovableObject> heavy_;  // found too heavy by us, blocked until the costmap agrees
   HeavyVerdicts heavy_verdicts_;             // this goal's too-heavy verdicts, withdrawn when they leave no path

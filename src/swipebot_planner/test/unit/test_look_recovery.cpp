@@ -1,4 +1,7 @@
 // The look recovery's relaxed search and view point: where to look at the obstacle that closes the way (ROS-free).
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "swipebot_planner/astar_planner.h"
@@ -158,6 +161,58 @@ TEST(LookRecovery, AGapNarrowerThanTheRobotIsLookedAtWhereTheWayEntersIt)
   EXPECT_GT((next.look - view.look).norm(), params.looked_radius) << next.look.transpose();
 }
 
+TEST(LookRecovery, AWallTheCameraSawAsBackgroundIsNotLookedAt)
+{
+  // The corridor with unseen space above its top wall, closed by a tracked object found too heavy (blocked): the only
+  // relaxed way goes over the top wall and round through the unseen.
+  PlanningWorld world;
+  const CostGrid lane = corridor(6.0);
+  world.costs = lane;
+  world.costs.height = lane.height + 30;
+  world.costs.cost.resize(static_cast<size_t>(world.costs.width) * world.costs.height, kCostUnknown);
+  world.params.allow_unknown = true;
+  const MovableObject heavy = box(3, 3.0, 0.0, 3.2, 2.5, 5.0);
+  markLethal(&world.costs, heavy, 0.25);
+  world.heavy = { heavy };
+  LookRecoveryParams params;
+  Path path;
+  ASSERT_EQ(plan(relaxedGrid(world, {}, params), kRobot, kGoal, &path), PlanStatus::kSuccess)
+      << "control: without the background grid the way goes over the wall";
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxedGrid(world, {}, params), path, params, &view));
+  EXPECT_GT(view.look.y(), 2.25) << "a look at the wall: " << view.look.transpose();
+
+  // The camera saw the top wall's face (its lowest row of lethal cells) as background: the wall stays a wall.
+  CostGrid background = world.costs;
+  std::fill(background.cost.begin(), background.cost.end(), kCostFree);
+  for (int x = 0; x < background.width; ++x)
+  {
+    background.cost[static_cast<size_t>(45) * background.width + x] = kCostLethal;  // y 2.25..2.30
+  }
+  EXPECT_EQ(plan(relaxedGrid(world, {}, params, &background), kRobot, kGoal, &path), PlanStatus::kNoPath)
+      << "nothing left to look at";
+
+  // Seen up to x = 2 only: the way crosses the wall where the camera has not seen it, and looks there.
+  for (int x = 40; x < background.width; ++x)
+  {
+    background.cost[static_cast<size_t>(45) * background.width + x] = kCostFree;
+  }
+  ASSERT_EQ(plan(relaxedGrid(world, {}, params, &background), kRobot, kGoal, &path), PlanStatus::kSuccess);
+  ASSERT_TRUE(obstacleView(world, relaxedGrid(world, {}, params, &background), path, params, &view));
+  EXPECT_GT(view.look.x(), 2.0 + params.wall_radius) << view.look.transpose();
+
+  // A background grid of another geometry than the costmap's, or wall_radius < 0: no wall taken as seen.
+  for (int x = 0; x < background.width; ++x)
+  {
+    background.cost[static_cast<size_t>(45) * background.width + x] = kCostLethal;
+  }
+  CostGrid shifted = background;
+  shifted.origin_x += 1.0;
+  EXPECT_EQ(plan(relaxedGrid(world, {}, params, &shifted), kRobot, kGoal, &path), PlanStatus::kSuccess);
+  params.wall_radius = -1.0;
+  EXPECT_EQ(plan(relaxedGrid(world, {}, params, &background), kRobot, kGoal, &path), PlanStatus::kSuccess);
+}
+
 TEST(LookRecovery, ParamsValidate)
 {
   LookRecoveryParams p;
@@ -170,6 +225,11 @@ TEST(LookRecovery, ParamsValidate)
   p = LookRecoveryParams();
   p.timeout = 0.0;
   EXPECT_NE(p.validate(), "");
+  p = LookRecoveryParams();
+  p.wall_radius = std::nan("");
+  EXPECT_NE(p.validate(), "");
+  p.wall_radius = -1.0;
+  EXPECT_EQ(p.validate(), "") << "< 0: the background grid unused";
 }
 
 int main(int argc, char** argv)
