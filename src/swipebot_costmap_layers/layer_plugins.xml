@@ -12,7 +12,7 @@
     <description>Per object cell the push cost in seconds; objects reported too heavy are lethal.</description>
   </class>
   <class name="swipebot_costmap_layers::BackgroundLayer" type="swipebot_costmap_layers::BackgroundLayer" base_class_type="swipebot_costmap_layers::Layer">
-    <description>Cells the camera saw as background inside the obstacle height band (walls, furniture: no object), on /costmap/background; the master grid is not written.</description>
+    <description>Cells the camera saw as background inside the obstacle height band (walls, unclassified obstacles such as oil barrels: no object to push), on /costmap/background; the master grid is not written.</description>
   </class>
   <class name="swipebot_costmap_layers::InflationLayer" type="swipebot_costmap_layers::InflationLayer" base_class_type="swipebot_costmap_layers::Layer">
     <description>costmap_2d inflation of lethal cells; movable objects inflated by their push cost, never lethal.</description>

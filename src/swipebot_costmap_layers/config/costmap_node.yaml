@@ -105,8 +105,8 @@ action_cost_layer:        # published on /costmap/action_cost (min(98, round(2 x
   enabled: true
 
 background_layer:         # published on /costmap/background: 100 where the camera saw the background class standing
-  enabled: true           #   (walls, furniture; no object). Writes nothing into the master grid: the planner's
-                          #   look recovery reads it (a seen wall is not worth a look)
+  enabled: true           #   (walls, oil barrels: label 0, no object to push). Writes nothing into the master grid;
+                          #   the planner's look recovery reads it (what the camera saw as background is no look's aim)
 
 inflation_layer:
   enabled: true

@@ -62,8 +62,8 @@ struct WorldModel
   std::vector<std::uint32_t> free_epoch;
   std::vector<std::uint32_t> lidar_free_epoch;
   /// background[cell] == 1: the camera's last look into this cell's obstacle height band saw the background class
-  /// standing there (a wall, furniture: part of the environment, not an object to push); 0 when it saw an object
-  /// class there since, or never saw the band here. Kept across updates (BackgroundLayer publishes it).
+  /// standing there (a wall, an oil barrel: label 0, no object to push); 0 when it saw an object class there since,
+  /// or never saw the band here. Kept across updates (BackgroundLayer publishes it).
   std::vector<std::uint8_t> background;
   std::uint32_t epoch{ 1 };
   Point2 robot;  ///< base_link position
