@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Per run of an evaluate batch: outcome, solvable, solvable_at_end and counts of planner log events.
 
-    python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder
+    python3 tools/planner_log_events.py OUT   # OUT: an evaluate --out folder, or a folder of bringup --out folders
 
 The events are the planner's decisions that explain most random-suite failures: the push look-ahead skipped (goal in
 unseen space) or concluding that no push opens a way ("as planned"), pushes turned to another face (and a push that
@@ -11,8 +11,10 @@ too-heavy verdicts, jams and their retries, the rotate recovery before "no path"
 line-ups with nowhere to go, back-offs while approaching (and stalls short of the object, refused back-offs, the
 turns to face away from what the rim touches and the turns on the spot before an arc that would press it) and the
 ways in given up (after the oscillation window, or after push_max_line_ups back-offs), and the looks past an object
-before its first push (push_peek: started, no place to look from, done, given up). The last line counts, per event,
-the runs with it and (in brackets) how many of those failed.
+before its first push (push_peek: started, no place to look from, done, given up), and the looks at what closes the
+way (look_recovery: started, a path found on the way, nothing left to look at). An event is counted per log line
+holding all of its strings. The last line counts, per event, the runs with it and (in brackets) how many of those
+failed.
 """
 
 import glob
@@ -51,14 +53,25 @@ EVENTS = {
     "no_way_in_count": "cannot be lined up behind after",
     "peek": "before pushing it",
     "peek_no_place": "no place beside object",
-    "peek_looked": "(looked)",
+    "peek_looked": ("looked past object", "(looked)"),
     "peek_given_up": "(push_peek_timeout)",
+    "look": "(look 1 of at most",
+    "looks": " of at most ",
+    "look_path_again": ("looked at the obstacle", "(a path again)"),
+    "look_nothing": "left to look at",
 }
+
+
+def count(log: str, event: str | tuple[str, ...]) -> int:
+    """Lines of log holding every string of event."""
+    parts = (event,) if isinstance(event, str) else event
+    return sum(1 for line in log.splitlines() if all(p in line for p in parts))
 
 
 def main(out: str) -> None:
     with_event, failed = Counter(), Counter()
-    for path in sorted(glob.glob(os.path.join(out, "runs", "*", "run.json"))):
+    paths = glob.glob(os.path.join(out, "runs", "*", "run.json")) + glob.glob(os.path.join(out, "*", "run.json"))
+    for path in sorted(paths):
         with open(path) as f:
             run = json.load(f)
         log_path = os.path.join(os.path.dirname(path), "logs", "planner_node.log")
@@ -66,7 +79,7 @@ def main(out: str) -> None:
         if os.path.exists(log_path):
             with open(log_path, errors="replace") as f:
                 log = f.read()
-        counts = {k: log.count(v) for k, v in EVENTS.items()}
+        counts = {k: count(log, v) for k, v in EVENTS.items()}
         print(
             "%-10s %-5s solvable=%-5s at_end=%-5s %-30s %s"
             % (

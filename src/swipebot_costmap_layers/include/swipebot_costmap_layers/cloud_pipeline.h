@@ -95,7 +95,7 @@ struct CloudStats
   std::size_t low_confidence{ 0 };
   std::size_t too_close{ 0 };  ///< fragile-class points nearer than min_fragile_range
   std::size_t floor{ 0 };
-  std::size_t background{ 0 };     ///< background-class points inside the height band (walls: world.background)
+  std::size_t background{ 0 };     ///< confident background-class points inside the height band (world.background)
   std::size_t object_points{ 0 };  ///< object-class points inside the height band
   std::size_t voxels{ 0 };
   std::size_t voxels_after_sor{ 0 };

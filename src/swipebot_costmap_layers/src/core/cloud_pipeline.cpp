@@ -427,11 +427,12 @@ std::vector<Cluster> CloudPipeline::process(const CloudView& cloud, const Eigen:
     const std::size_t cell = on_grid ? static_cast<std::size_t>(bj) * sx + bi : 0;
     if (kind == kKindBackground)
     {
-      // Background standing in the band: a wall or furniture. Left to the LIDAR as an obstacle; remembered as part
-      // of the environment, not an object (world.background).
-      ++stats.background;
-      if (on_grid)
+      // Background standing in the band: a wall or an unclassified obstacle (an oil barrel). Left to the LIDAR as an
+      // obstacle; remembered as no object to push (world.background). Confident points only, as for objects: a
+      // network's unsure pixels lie along the edges of objects.
+      if (on_grid && (cloud.confidence_offset < 0 || readFloat(p + cloud.confidence_offset) >= min_conf))
       {
+        ++stats.background;
         world.background[cell] = 1;
       }
       continue;
