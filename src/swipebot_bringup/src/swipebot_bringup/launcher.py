@@ -120,6 +120,7 @@ class Recorder:
         self.first_objects = None
         self.last_objects = None
         self.costmap = None
+        self.background = None  # /costmap/background: what the camera saw as background (walls, oil barrels)
         self.cost_objects = None
         self.tracked_ids: set[int] = set()  # every object id /costmap/objects published (phantoms, relabels)
         self.clouds = 0
@@ -132,6 +133,7 @@ class Recorder:
             rospy.Subscriber("/sim/ground_truth/objects", SemanticObjectArray, self._on_objects, queue_size=2),
             rospy.Subscriber("/sim/contacts", ContactEvent, self._on_contact, queue_size=100),
             rospy.Subscriber("/costmap/combined", OccupancyGrid, self._on_costmap, queue_size=1),
+            rospy.Subscriber("/costmap/background", OccupancyGrid, self._on_background, queue_size=1),
             # AnyMsg: only counted, never deserialised (perception is up once clouds flow)
             rospy.Subscriber("/segmentation/points", rospy.AnyMsg, self._on_cloud, queue_size=1),
             rospy.Subscriber("/costmap/objects", SemanticObjectArray, self._on_cost_objects, queue_size=1),
@@ -175,6 +177,9 @@ class Recorder:
 
     def _on_costmap(self, msg):
         self.costmap = msg
+
+    def _on_background(self, msg):
+        self.background = msg
 
     def _on_cost_objects(self, msg):
         self.cost_objects = msg
@@ -643,6 +648,10 @@ class Bringup:
         grid = None
         if self.recorder is not None and self.recorder.costmap is not None:
             grid = occupancy_to_array(self.recorder.costmap)
+            if self.recorder.background is not None:
+                background = occupancy_to_array(self.recorder.background)["data"]
+                if background.shape == grid["data"].shape:
+                    grid["background"] = background  # the costmap's geometry: drawn over it
             import numpy as np
 
             np.savez_compressed(os.path.join(self.out_dir, "costmap.npz"), **grid)

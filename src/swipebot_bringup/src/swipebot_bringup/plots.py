@@ -66,9 +66,10 @@ def _label(ax, spec) -> None:
 
 
 def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = None) -> None:
-    """Writes a PNG: costmap (grey: free white … lethal black, unknown light blue), walls,
-    objects at start (dashed) and end (solid, pushed ones filled), the trajectory, start and goal,
-    framed to what it shows (plot_bounds)."""
+    """Writes a PNG: costmap (grey: free white … lethal black, unknown light blue; brown where the
+    camera saw the background class standing, with the costmap's "background" grid: walls, oil
+    barrels), walls, objects at start (dashed) and end (solid, pushed ones filled), the trajectory,
+    start and goal, framed to what it shows (plot_bounds)."""
     bounds = plot_bounds(record, scenario)
     fig, ax = _figure(bounds)
     if costmap is not None:
@@ -80,7 +81,13 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
         shown[data < 0] = float("nan")
         cmap = plt.get_cmap("Greys").copy()
         cmap.set_bad("#dde8f0")
-        ax.imshow(shown, origin="lower", extent=(ox, ox + w * res, oy, oy + h * res), cmap=cmap, vmin=0, vmax=100)
+        extent = (ox, ox + w * res, oy, oy + h * res)
+        ax.imshow(shown, origin="lower", extent=extent, cmap=cmap, vmin=0, vmax=100)
+        if "background" in costmap:
+            seen = np.where(np.asarray(costmap["background"]) == 100, 1.0, np.nan)
+            brown = matplotlib.colors.ListedColormap(["#a0522d"])
+            ax.imshow(seen, origin="lower", extent=extent, cmap=brown, alpha=0.8, interpolation="nearest")
+            ax.plot([], [], "s", color="#a0522d", ms=5, label="seen as background")
     _walls(ax, scenario)
     pushed = set(ev.pushed_objects(record.objects_start, record.objects_end))
     for spec in scenario.objects:

@@ -178,6 +178,31 @@ def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
     assert width > 2.5 * height  # a 7.6 m x 2.2 m corridor, not a square of empty floor
 
 
+def test_the_run_picture_shows_what_the_camera_saw_as_background(tmp_path):
+    # The costmap's background grid (walls, oil barrels the camera saw) is drawn brown over the final costmap.
+    import matplotlib.image
+    import numpy as np
+
+    from swipebot_bringup import plots
+    from swipebot_sim.scenario import load_scenario
+
+    scenario = load_scenario("paper_1")
+    rec = record(trajectory=[(0.0, 0.0, 0.0, 0.0), (10.0, 3.0, 0.4, 0.0)])
+    data = np.zeros((60, 200), dtype=np.int8)  # 10 m x 3 m at 0.05 m from (-1, -1.5): all free
+    costmap = {"data": data, "resolution": np.float64(0.05), "origin_x": np.float64(-1.0), "origin_y": np.float64(-1.5)}
+
+    def brown_pixels(grid):
+        path = tmp_path / "run.png"
+        plots.plot_run(rec, scenario, str(path), grid)
+        rgb = matplotlib.image.imread(str(path))[..., :3]
+        return int((np.abs(rgb - np.array([0.70, 0.46, 0.34])).max(axis=2) < 0.08).sum())
+
+    assert brown_pixels(costmap) == 0
+    background = np.zeros_like(data)
+    background[20:40, 60:100] = 100  # a 2 m x 1 m block
+    assert brown_pixels(dict(costmap, background=background)) > 500
+
+
 def test_a_run_that_dies_unrecorded_is_not_read_from_an_earlier_batch(tmp_path, monkeypatch):
     # evaluate --out into a folder of an earlier batch: a run whose bringup dies before recording must fail,
     # not report the earlier run's success from the run.json left there.
