@@ -67,12 +67,6 @@ std::vector<bool> nearWalls(const CostGrid& costs, const CostGrid& background, d
   }
   return near;
 }
-
-bool sameGeometry(const GridGeometry& a, const GridGeometry& b)
-{
-  return a.width == b.width && a.height == b.height && std::abs(a.resolution - b.resolution) < 1e-9 &&
-         std::abs(a.origin_x - b.origin_x) < 1e-6 && std::abs(a.origin_y - b.origin_y) < 1e-6;
-}
 }  // namespace
 
 SearchGrid relaxedGrid(const PlanningWorld& world, const std::vector<Eigen::Vector2d>& looked,
@@ -80,7 +74,7 @@ SearchGrid relaxedGrid(const PlanningWorld& world, const std::vector<Eigen::Vect
 {
   CostGrid costs = world.costs;
   std::vector<bool> relaxed(costs.cost.size(), false);
-  const std::vector<bool> wall = background && params.wall_radius >= 0.0 && sameGeometry(*background, costs)
+  const std::vector<bool> wall = background && params.wall_radius >= 0.0 && background->sameGeometry(costs)
                                      ? nearWalls(costs, *background, params.wall_radius)
                                      : std::vector<bool>(costs.cost.size(), false);
   for (int y = 0; y < costs.height; ++y)

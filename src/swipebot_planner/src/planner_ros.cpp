@@ -905,7 +905,11 @@ bool PlannerRos::startLook(const Eigen::Vector2d& robot)
   // (push_outcome_seen_only), and a goal in unseen space would be "in an obstacle" to the relaxed search.
   PlanningWorld world = world_;
   world.params = config_.grid;
-  // A background grid of another geometry than the costmap's is left out by relaxedGrid (no wall taken as seen).
+  if (background_ && !background_->sameGeometry(world.costs))
+  {
+    ROS_WARN("planner: the background grid (%dx%d) is not on the costmap's geometry (%dx%d): no wall taken as seen",
+             background_->width, background_->height, world.costs.width, world.costs.height);
+  }
   const SearchGrid relaxed = relaxedGrid(world, looked_at_, p, background_ ? &*background_ : nullptr);
   Path way;
   approach_planner_.invalidate();  // its cached search is of grid_

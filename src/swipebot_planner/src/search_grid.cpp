@@ -50,6 +50,12 @@ Eigen::Vector2d GridGeometry::cellCenter(const Cell& c) const
   return { origin_x + (c.x + 0.5) * resolution, origin_y + (c.y + 0.5) * resolution };
 }
 
+bool GridGeometry::sameGeometry(const GridGeometry& other) const
+{
+  return width == other.width && height == other.height && std::abs(resolution - other.resolution) < 1e-9 &&
+         std::abs(origin_x - other.origin_x) < 1e-6 && std::abs(origin_y - other.origin_y) < 1e-6;
+}
+
 std::string SearchGridParams::validate() const
 {
   if (!(cost_weight >= 0.0))

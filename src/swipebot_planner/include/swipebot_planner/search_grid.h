@@ -50,6 +50,8 @@ struct GridGeometry
   /** False when the point is off the grid. */
   bool worldToCell(const Eigen::Vector2d& p, Cell* cell) const;
   Eigen::Vector2d cellCenter(const Cell& c) const;
+  /** Same size, resolution and origin (to a micrometre): a cell index means the same place in both. */
+  bool sameGeometry(const GridGeometry& other) const;
 };
 
 /** A costmap in costmap_2d's cost scale, one byte per cell (row-major). */
