@@ -43,25 +43,15 @@ bool closed(uint8_t cost)
 std::vector<bool> nearWalls(const CostGrid& costs, const CostGrid& background, double radius)
 {
   std::vector<bool> near(costs.cost.size(), false);
-  const int r = static_cast<int>(std::floor(radius / costs.resolution + 1e-9));
   for (int y = 0; y < background.height; ++y)
   {
     for (int x = 0; x < background.width; ++x)
     {
-      if (background.cost[static_cast<size_t>(y) * background.width + x] != kCostLethal)
+      if (background.cost[static_cast<size_t>(y) * background.width + x] == kCostLethal)
       {
-        continue;
-      }
-      for (int dy = -r; dy <= r; ++dy)
-      {
-        for (int dx = -r; dx <= r; ++dx)
-        {
-          const int nx = x + dx, ny = y + dy;
-          if (dx * dx + dy * dy <= r * r && nx >= 0 && ny >= 0 && nx < costs.width && ny < costs.height)
-          {
-            near[static_cast<size_t>(ny) * costs.width + nx] = true;
-          }
-        }
+        // + 1e-6: a radius of whole cells takes the cells at just that distance, whatever the rounding.
+        forEachCellNear(costs, { background.cellCenter(Cell{ x, y }) }, radius + 1e-6,
+                        [&](const Cell& c, double) { near[static_cast<size_t>(c.y) * costs.width + c.x] = true; });
       }
     }
   }

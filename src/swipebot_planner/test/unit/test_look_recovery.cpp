@@ -25,6 +25,19 @@ PlanningWorld closedCorridor()
   return world;
 }
 
+/** The corridor() with 1.5 m of unseen space above its top wall (as the costmap has it beyond a wall), which the
+ *  planner may enter (allow_unknown). */
+PlanningWorld corridorUnseenAbove()
+{
+  PlanningWorld world;
+  const CostGrid lane = corridor(6.0);
+  world.costs = lane;
+  world.costs.height = lane.height + 30;
+  world.costs.cost.resize(static_cast<size_t>(world.costs.width) * world.costs.height, kCostUnknown);
+  world.params.allow_unknown = true;
+  return world;
+}
+
 /** A* on grid from start to goal; the cell centres, from start itself, in *path. */
 PlanStatus plan(const SearchGrid& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal, Path* path)
 {
@@ -113,12 +126,7 @@ TEST(LookRecovery, TheRelaxedWayKeepsToTheSeenSpaceRatherThanCrossAWallIntoTheUn
   // The corridor with unseen space above its top wall (as the costmap has it beyond a wall), closed by a 1 m thick
   // obstacle: over the wall and round through the unseen costs less than through the obstacle at the crossing price
   // alone.
-  PlanningWorld world;
-  const CostGrid lane = corridor(6.0);
-  world.costs = lane;
-  world.costs.height = lane.height + 30;
-  world.costs.cost.resize(static_cast<size_t>(world.costs.width) * world.costs.height, kCostUnknown);
-  world.params.allow_unknown = true;
+  PlanningWorld world = corridorUnseenAbove();
   markLethal(&world.costs, box(0, 3.0, 0.0, 4.0, 2.3, 0.0), 0.25);
   const LookRecoveryParams params;
   Path path;
@@ -165,12 +173,7 @@ TEST(LookRecovery, AWallTheCameraSawAsBackgroundIsNotLookedAt)
 {
   // The corridor with unseen space above its top wall, closed by a tracked object found too heavy (blocked): the only
   // relaxed way goes over the top wall and round through the unseen.
-  PlanningWorld world;
-  const CostGrid lane = corridor(6.0);
-  world.costs = lane;
-  world.costs.height = lane.height + 30;
-  world.costs.cost.resize(static_cast<size_t>(world.costs.width) * world.costs.height, kCostUnknown);
-  world.params.allow_unknown = true;
+  PlanningWorld world = corridorUnseenAbove();
   const MovableObject heavy = box(3, 3.0, 0.0, 3.2, 2.5, 5.0);
   markLethal(&world.costs, heavy, 0.25);
   world.heavy = { heavy };
