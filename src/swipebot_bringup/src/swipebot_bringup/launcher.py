@@ -402,6 +402,9 @@ class Bringup:
                 # runs start masters back to back): try another one. A port the user chose is theirs to free.
                 if self.opts.port or attempt == MASTER_ATTEMPTS:
                     raise
+                # roscore can die with its rosmaster or rosout still starting in its process group: stop the
+                # group before the next try, or they outlive the run.
+                self.supervisor.stop(roscore)
                 self.supervisor.children.remove(roscore)
                 uri = self._master_uri(free_port())
                 os.environ["ROS_MASTER_URI"] = self.supervisor.env["ROS_MASTER_URI"] = uri

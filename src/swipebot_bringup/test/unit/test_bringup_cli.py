@@ -218,12 +218,13 @@ def test_solvable_at_the_end_removes_what_the_drive_can_push_from_the_final_worl
 
 def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, monkeypatch):
     """Batch runs pick a free port per run; another process can take it before roscore binds it (random:14 of
-    a 50-corridor batch died so). bringup starts the master again on another free port."""
+    a 50-corridor batch died so). bringup stops what is left of the failed roscore (an orphan rosmaster
+    outlived the test now and then before) and starts the master again on another free port."""
     import os
     import socket
 
     from swipebot_bringup import launcher
-    from swipebot_bringup.supervisor import Supervisor
+    from swipebot_bringup.supervisor import Supervisor, _group_alive
 
     taken = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     taken.bind(("127.0.0.1", 0))  # bound, not listening: roscore's bind fails, a call to it is refused
@@ -236,12 +237,25 @@ def test_a_free_port_taken_before_the_master_binds_it_gets_another(tmp_path, mon
     env = run._environment()
     assert env["ROS_MASTER_URI"].endswith(":%d" % port)
     run.supervisor = Supervisor(log_dir=str(tmp_path / "logs"), env=env)
+    # The first roscore dies the way a failed one can: its leader gone, a process of its group (a rosmaster still
+    # starting, here a sleep) alive.
+    started = []
+    real_start = run.supervisor.start
+
+    def start(name, cmd, **kw):
+        started.append(real_start(name, ["sh", "-c", "sleep 60 & exit 1"] if not started else cmd, **kw))
+        return started[-1]
+
+    monkeypatch.setattr(run.supervisor, "start", start)
     try:
         run._start_master()
         uri = os.environ["ROS_MASTER_URI"]
         assert not uri.endswith(":%d" % port) and run.supervisor.env["ROS_MASTER_URI"] == uri
         assert run._master_online()
         assert [c.name for c in run.supervisor.children] == ["roscore"]
+        assert len(started) == 2 and run.supervisor.children[0] is started[1]
+        first = started[0].process.pid
+        assert not _group_alive(first), "nothing of the first roscore's process group outlives the retry"
     finally:
         run.supervisor.stop_all()
         taken.close()
