@@ -86,6 +86,10 @@ push_outcome_frontier_min: 0.5  # m of plan past the object's zone that must be 
 push_outcome_on_sight: true     # a push decided while the goal was unseen (pushed as planned) is looked ahead again,
                                 #   from where the object is then, once the goal comes into view during it: another
                                 #   face's push that opens a way is taken, or the object is set aside and gone round
+push_outcome_recheck: 0.25      # m: a push released as planned (no push of the object opens a way, no way round) is
+                                #   looked ahead again each time the object has been pushed this far on from where it
+                                #   was last looked at, on the costmap as it is then: another face's push that opens a
+                                #   way is taken, or the object is set aside and gone round (0 = off)
 push_outcome_off_face_angle: 0.26  # rad: when no push onto a face opens a way, pushes off the faces are looked at too:
                                 #   along the plan's crossing of the object, then from its centroid towards the goal,
                                 #   each if more than this from every face tried (random:54: a box 32 degrees askew in

@@ -87,6 +87,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_distance and push_outcome_frontier_min must be >= 0, push_outcome_step > 0";
   }
+  if (!(push_outcome_recheck >= 0.0))
+  {
+    return "push_outcome_recheck must be >= 0";
+  }
   if (!(push_outcome_soonest >= 0.0))
   {
     return "push_outcome_soonest must be >= 0";
@@ -162,6 +166,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_frontier", n.push_outcome_frontier);
   get("push_outcome_frontier_min", n.push_outcome_frontier_min);
   get("push_outcome_on_sight", n.push_outcome_on_sight);
+  get("push_outcome_recheck", n.push_outcome_recheck);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
   get("push_outcome_soonest", n.push_outcome_soonest);
@@ -460,6 +465,7 @@ void PlannerRos::goalCallback()
   set_aside_.clear();
   way_opens_.clear();
   outcome_released_.clear();
+  released_at_.clear();
   blind_.clear();
   other_route_ = 0;
   latched_since_.clear();
@@ -1321,7 +1327,40 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
       "(%.0f ms)",
       id, tried.c_str(), ms);
   outcome_released_.insert(id);
+  if (object)
+  {
+    released_at_[id] = Eigen::Vector2d(object->centroid.x, object->centroid.y);
+  }
   return true;
+}
+
+void PlannerRos::pushReleasedAgain(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot)
+{
+  const uint32_t id = object.id;
+  const Eigen::Vector2d centroid(object.centroid.x, object.centroid.y);
+  const double moved = (centroid - released_at_[id]).norm();
+  released_at_.erase(id);
+  const auto latched = push_dirs_.find(id);
+  Eigen::Vector2d direction = latched != push_dirs_.end() ? latched->second : Eigen::Vector2d::Zero();
+  if (direction.isZero())
+  {
+    released_at_[id] = centroid;  // not lined up by alignPush (pushing along the plan): nothing to look at again yet
+    return;
+  }
+  ROS_INFO("planner: object %u pushed %.2f m as planned (no push of it opened a way): looking ahead again", id, moved);
+  outcome_released_.erase(id);
+  const Eigen::Vector2d was = direction;
+  if (!pushOpensWay(id, robot, &direction, true))
+  {
+    lined_up_.erase(id);  // set aside (or its way round on trial): the replan goes round it
+    return;
+  }
+  if (direction.dot(was) < 1.0 - 1e-9)
+  {
+    switchPush(id, direction);
+    ROS_INFO("planner: object %u: pushing it (%.2f, %.2f) instead of (%.2f, %.2f)", id, direction.x(), direction.y(),
+             was.x(), was.y());
+  }
 }
 
 void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot)
@@ -1649,6 +1688,11 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
           !world_.unseen(Eigen::Vector2d(goal_.pose.position.x, goal_.pose.position.y)))
       {
         pushOnSight(*o, robot);
+      }
+      else if (config_.node.push_outcome_recheck > 0.0 && released_at_.count(o->id) != 0 &&
+               (centroid - released_at_[o->id]).norm() >= config_.node.push_outcome_recheck)
+      {
+        pushReleasedAgain(*o, robot);
       }
       else if (opens != way_opens_.end() &&
                (centroid - opens->second.from).dot(opens->second.direction) >= opens->second.distance)

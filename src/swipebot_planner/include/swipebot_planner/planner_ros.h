@@ -89,8 +89,12 @@ struct NodeParams
   bool push_outcome_frontier = false;    // while the goal is unseen: look ahead (what tracked objects hide free) to
                                          //   where the plan leaves the seen space instead of pushing as planned
   double push_outcome_frontier_min = 0.5;  // m of plan past the object's zone that must be seen to look ahead so
-  bool push_outcome_on_sight = true;  // a push decided while the goal was unseen (as planned) is looked ahead again,
-                                      //   from where the object is, once the goal comes into view during it
+  bool push_outcome_on_sight = true;   // a push decided while the goal was unseen (as planned) is looked ahead again,
+                                       //   from where the object is, once the goal comes into view during it
+  double push_outcome_recheck = 0.25;  // m: a push released as planned (no push of the object opens a way and there is
+                                       //   no way round) is looked ahead again each time the object has been pushed
+                                       //   this far on from where it was last looked at, on the costmap as it is then
+                                       //   (0 = off: never looked at again for the goal)
   double push_outcome_off_face_angle = 0.26;  // rad: when no face opens a way, pushes along the plan's crossing and
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
@@ -215,6 +219,12 @@ private:
    *  push looked ahead again (pushOpensWay) from where the object is; another direction it finds is the push from now
    *  on (alignPush lines up for it), and one it sets aside is gone round (push_outcome_on_sight). */
   void pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
+  /** Pushing object, released as planned (no push of it opened a way, no way round), push_outcome_recheck on from
+   *  where it was last looked at: the push looked ahead again (pushOpensWay, keep_open) from where the object is, on
+   *  the costmap as it is now, with what the robot saw while lining up and pushing (random:97, session 37: 0.26 m on,
+   *  a way round through the next object was found). Another direction it finds is the push from now on, one it sets
+   *  aside is gone round, and none releases it again from where it is. */
+  void pushReleasedAgain(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
   /** Object id is pushed along direction (unit) from now on, latched anew: alignPush lines up for it at the next
    *  replan, which is due (redirectPush, pushOnSight). */
   void switchPush(uint32_t id, const Eigen::Vector2d& direction);
@@ -292,9 +302,10 @@ private:
     Eigen::Vector2d target;     // to the goal, or (push_outcome_frontier) to where the plan left the seen space ...
     bool unveiled = false;      // ... looked at with what tracked objects hide counted as seen
   };
-  std::map<uint32_t, WayOpens> way_opens_;  // the current push of each object, as looked ahead
-  std::set<uint32_t> outcome_released_;     // pushed as planned (no way round): not looked at again
-  std::set<uint32_t> blind_;                // pushed as planned while the goal was unseen (push_outcome_on_sight)
+  std::map<uint32_t, WayOpens> way_opens_;           // the current push of each object, as looked ahead
+  std::set<uint32_t> outcome_released_;              // pushed as planned (no way round): not looked at again ...
+  std::map<uint32_t, Eigen::Vector2d> released_at_;  // ... until pushed push_outcome_recheck on from this centroid
+  std::set<uint32_t> blind_;  // pushed as planned while the goal was unseen (push_outcome_on_sight)
   uint32_t other_route_ = 0;  // set aside on trial (push_outcome_other_route): kept if the next replan's look-ahead
                               //   finds a way past the object its way round pushes first, else pushed as planned
   std::map<uint32_t, Eigen::Vector2d> push_dirs_;  // push direction per object, latched for the goal

@@ -24,7 +24,11 @@ again, push_outcome_on_sight, finds the way above the box open: it is gone round
 heavy), or "look" (the wall_to_wall box, 1.5 m ahead of the robot, is only lethal cells in the costmap -- no object --
 until the robot sees it from within LOOK_RANGE, facing it: the camera's view of a box the LIDAR alone had marked;
 everything past its front face is unknown, the goal there. With no path, the look recovery drives the robot nearer
-to look at it; classified, it is approached and pushed).
+to look at it; classified, it is approached and pushed), or "recheck" (the detour's box, a light one that slides
+ahead of the robot, with a phantom -- lethal cells nothing stands in -- filling the detour above it and the corridor
+on: no push of the box opens a way and there is no way round, so it is pushed as planned; once it has slid 0.1 m the
+phantom is gone from the costmap, and the push looked at again, push_outcome_recheck, goes round the box long before
+it slides into what stops it, 1 m on).
 """
 
 import math
@@ -53,13 +57,17 @@ BOXES = {
     "look": (2.5, 0.2, 3.0, 2.8),
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
     "doorway": (2.5, 1.25, 3.0, 1.75),
+    "recheck": (2.5, 0.2, 3.0, 1.9),
 }
 # two_lanes: the inner wall and the block ahead of box 7 (x0, y0, x1, y1, lethal), and box 8 with its push cost (s).
 # doorway: the walls of a passage 0.8 m wide from x 3.0 to 4.6, the box in front of its door.
 WALLS = {
     "two_lanes": [(1.8, 1.4, 4.2, 1.6), (3.0, 0.2, 3.6, 0.7)],
     "doorway": [(3.0, 0.2, 4.6, 1.1), (3.0, 1.9, 4.6, 2.8)],
+    "recheck": [(2.5, 1.9, 6.0, 2.8)],  # the phantom, until the box has slid PHANTOM_UNTIL
 }
+SLIDES = {"recheck": 1.0}  # m the box slides ahead of the robot before it stops (x, along the corridor)
+PHANTOM_UNTIL = 0.1  # m slid
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
 # x (m) from which no sensor has looked: the costmap's unknown (-1)
 UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0, "look": 3.0}
@@ -68,6 +76,7 @@ GOALS = {
     "goal_in_box": (2.9, 1.0),
     "two_lanes": (5.2, 1.0),
     "doorway": (5.4, 0.6),
+    "recheck": (5.4, 1.0),  # where the box, pushed as far as it can go (to the end wall), would stand
 }  # in the box's far half: lethal once the box is found too heavy
 GOAL = (5.0, 1.0)
 ROBOT_RADIUS = 0.25
@@ -92,7 +101,7 @@ def boxes_distance(scenario, x, y):
     return min(box_distance(x, y), rect_distance(second[0], x, y) if second else math.inf)
 
 
-def make_grid(box_lethal, unseen_from=None, scenario=None):
+def make_grid(box_lethal, unseen_from=None, scenario=None, walls=None):
     grid = OccupancyGrid()
     grid.header.frame_id = "map"
     grid.info.resolution = RES
@@ -104,7 +113,7 @@ def make_grid(box_lethal, unseen_from=None, scenario=None):
         for i in range(W):
             x, y = (i + 0.5) * RES, (j + 0.5) * RES
             wall = min(y, 3.0 - y, x, 6.0 - x) - 0.2  # distance to the wall band
-            for rect in WALLS.get(scenario, []):
+            for rect in WALLS.get(scenario, []) if walls is None else walls:
                 wall = min(wall, rect_distance(rect, x, y) if rect_distance(rect, x, y) > 0.0 else -1.0)
             d = boxes_distance(scenario, x, y)
             obstacle = min(wall, d) if box_lethal else wall
@@ -145,7 +154,8 @@ class TestPushSupervision(unittest.TestCase):
         cls.revealed = False  # on_sight: everything in view once the robot pushes
         cls.hidden = cls.scenario == "look"  # the box not classified yet: lethal cells, no object
         cls.nearest = math.inf  # the robot's nearest approach to the box while it was hidden
-        cls.grid = make_grid(cls.hidden, cls.unseen_from(), cls.scenario)
+        cls.slid = 0.0  # recheck: m the box has slid ahead of the robot
+        cls.grid = cls.make_grid()
         cls.grid_pub = rospy.Publisher("/costmap/combined", OccupancyGrid, queue_size=1, latch=True)
         cls.objects_pub = rospy.Publisher("/costmap/objects", SemanticObjectArray, queue_size=1, latch=True)
         cls.odom_pub = rospy.Publisher("/odom", Odometry, queue_size=1)
@@ -206,6 +216,8 @@ class TestPushSupervision(unittest.TestCase):
             # The box does not move: the robot stops where it would press further into it, or slides along the
             # (axis-aligned) face it would press into, as a real robot's rim slides off a corner.
             pressing = cls.presses(nx, ny)
+            if pressing and cls.slide(nx - cls.x, nyaw):
+                pressing = False  # the box slid ahead of the robot (recheck)
             if not pressing:
                 cls.x, cls.y = nx, ny
             elif not cls.presses(nx, cls.y) and abs(nx - cls.x) > 1e-4:
@@ -237,9 +249,28 @@ class TestPushSupervision(unittest.TestCase):
             cls.odom_pub.publish(odom)
             currents = WheelCurrents()
             currents.header.stamp = now
-            currents.left = currents.right = LIMIT if pressing else 1.5
+            sliding = cls.slid > 0.0 and boxes_distance(cls.scenario, cls.x, cls.y) < ROBOT_RADIUS + 0.02
+            currents.left = currents.right = LIMIT if pressing else 0.6 * LIMIT if sliding else 1.5
             currents.limit = LIMIT
             cls.currents_pub.publish(currents)
+
+    @classmethod
+    def make_grid(cls):
+        slid = cls.slid >= PHANTOM_UNTIL
+        return make_grid(cls.heavy or cls.hidden, cls.unseen_from(), cls.scenario, [] if slid else None)
+
+    @classmethod
+    def slide(cls, dx, yaw):
+        """recheck: the robot pressing on the box's rear face along +x slides it ahead by dx, up to SLIDES m."""
+        global BOX
+        room = SLIDES.get(cls.scenario, 0.0) - cls.slid
+        if room < dx or dx <= 0.0 or math.cos(yaw) < 0.7 or cls.x > BOX[0] or not BOX[1] <= cls.y <= BOX[3]:
+            return False
+        step = dx
+        BOX = (BOX[0] + step, BOX[1], BOX[2] + step, BOX[3])
+        cls.slid += step
+        cls.grid = cls.make_grid()
+        return True
 
     @classmethod
     def unseen_from(cls):
@@ -255,7 +286,7 @@ class TestPushSupervision(unittest.TestCase):
         bearing = math.atan2(ny - cls.y, nx - cls.x)
         if near <= LOOK_RANGE and abs(math.remainder(bearing - cls.yaw, 2.0 * math.pi)) <= LOOK_HALF_ANGLE:
             cls.hidden = False
-            cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
+            cls.grid = cls.make_grid()
 
     @classmethod
     def presses(cls, x, y):
@@ -274,7 +305,7 @@ class TestPushSupervision(unittest.TestCase):
             cls.feedback.append(msg)
             if msg.object_id == 7 and msg.state in (SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE):
                 cls.heavy = msg.state == SemanticObject.STATE_TOO_HEAVY  # the costmap's answer: lethal, or not
-                cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
+                cls.grid = cls.make_grid()
 
     @classmethod
     def on_state(cls, msg):
@@ -283,7 +314,7 @@ class TestPushSupervision(unittest.TestCase):
                 cls.modes.append(msg.mode_name)
                 if cls.scenario == "on_sight" and msg.mode_name == "pushing" and not cls.revealed:
                     cls.revealed = True  # the goal comes into view
-                    cls.grid = make_grid(cls.heavy, cls.unseen_from(), cls.scenario)
+                    cls.grid = cls.make_grid()
             if msg.pushed_object_id >= 0 and (not cls.targets or cls.targets[-1] != msg.pushed_object_id):
                 cls.targets.append(msg.pushed_object_id)
 
@@ -393,6 +424,21 @@ class TestPushSupervision(unittest.TestCase):
         self.assertIn("pushing", modes, "the box was never pushed (decided blind): the test world did not reveal")
         # Without push_outcome_on_sight the box is pushed on until it stalls, reported too heavy, and then gone round.
         self.assertEqual(feedback, [], "the push decided blind went on until the box stalled: modes %s" % modes)
+        self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the way above the box")
+
+    def test_a_push_released_as_planned_is_looked_at_again_as_the_object_goes(self):
+        if self.scenario != "recheck":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, max_y = self.send_goal()
+        with self.lock:
+            slid = self.slid
+        where = "modes %s, the box slid %.2f m, feedback %s" % (modes, slid, feedback)
+        self.assertEqual(
+            self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text() + ": " + where
+        )
+        self.assertGreaterEqual(slid, PHANTOM_UNTIL, "the box was never pushed (as planned): " + where)
+        # Without push_outcome_recheck the box is pushed on as planned until it stops, 1 m on, and stalls there.
+        self.assertLess(slid, 0.6, "the push released as planned went on as if nothing had changed: " + where)
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the way above the box")
 
     def test_an_obstacle_that_closes_the_way_is_driven_to_and_looked_at(self):
