@@ -1340,8 +1340,7 @@ void PlannerRos::pushReleasedAgain(const swipebot_msgs::SemanticObject& object, 
   const Eigen::Vector2d centroid(object.centroid.x, object.centroid.y);
   const double moved = (centroid - released_at_[id]).norm();
   released_at_.erase(id);
-  const auto latched = push_dirs_.find(id);
-  Eigen::Vector2d direction = latched != push_dirs_.end() ? latched->second : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d direction = latchedPush(id);
   if (direction.isZero())
   {
     released_at_[id] = centroid;  // not lined up by alignPush (pushing along the plan): nothing to look at again yet
@@ -1349,6 +1348,19 @@ void PlannerRos::pushReleasedAgain(const swipebot_msgs::SemanticObject& object, 
   }
   ROS_INFO("planner: object %u pushed %.2f m as planned (no push of it opened a way): looking ahead again", id, moved);
   outcome_released_.erase(id);
+  lookAheadAgain(id, robot, direction);
+}
+
+Eigen::Vector2d PlannerRos::latchedPush(uint32_t id) const
+{
+  const auto latched = push_dirs_.find(id);
+  return latched != push_dirs_.end() ? latched->second : Eigen::Vector2d::Zero();
+}
+
+void PlannerRos::lookAheadAgain(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d direction)
+{
+  // A push under way that opens a way is kept, however late: another face's that opens one sooner means backing off
+  // and lining up again, mid-push (paper_2, seed 2, session 34: swapped 0.25 m sooner, the box then jammed).
   const Eigen::Vector2d was = direction;
   if (!pushOpensWay(id, robot, &direction, true))
   {
@@ -1372,13 +1384,11 @@ void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const 
   // the pushes whose object stops hiding it (it fired in 13 of the 50 runs of 50-99, session 34).
   const uint32_t id = object.id;
   blind_.erase(id);
-  const auto latched = push_dirs_.find(id);
-  Eigen::Vector2d direction = latched != push_dirs_.end() ? latched->second : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d direction = latchedPush(id);
   if (direction.isZero())
   {
     return;  // not lined up by alignPush (pushing along the plan): nothing to look at again
   }
-  const Eigen::Vector2d was = direction;
   const Eigen::Vector2d goal(goal_.pose.position.x, goal_.pose.position.y);
   if (wayAround(lookAheadWorld(robot, goal), id, robot, goal, &outcome_planner_, PushOutcomeParams().clearance, true))
   {
@@ -1393,19 +1403,7 @@ void PlannerRos::pushOnSight(const swipebot_msgs::SemanticObject& object, const 
     return;
   }
   ROS_INFO("planner: the goal came into view while pushing object %u as planned: looking ahead again", id);
-  // A push under way that opens a way is kept, however late: another face's that opens one sooner means backing off
-  // and lining up again, mid-push (paper_2, seed 2, session 34: swapped 0.25 m sooner, the box then jammed).
-  if (!pushOpensWay(id, robot, &direction, true))
-  {
-    lined_up_.erase(id);  // set aside (or its way round on trial): the replan goes round it
-    return;
-  }
-  if (direction.dot(was) < 1.0 - 1e-9)
-  {
-    switchPush(id, direction);
-    ROS_INFO("planner: object %u: pushing it (%.2f, %.2f) instead of (%.2f, %.2f)", id, direction.x(), direction.y(),
-             was.x(), was.y());
-  }
+  lookAheadAgain(id, robot, direction);
 }
 
 void PlannerRos::switchPush(uint32_t id, const Eigen::Vector2d& direction)

@@ -225,6 +225,12 @@ private:
    *  a way round through the next object was found). Another direction it finds is the push from now on, one it sets
    *  aside is gone round, and none releases it again from where it is. */
   void pushReleasedAgain(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
+  /** The push of object id latched for the goal (push_dirs_), zero when none is (pushed along the plan). */
+  Eigen::Vector2d latchedPush(uint32_t id) const;
+  /** Pushing object id along direction with the robot at robot: pushOpensWay again, keeping a push under way that
+   *  opens a way however late (keep_open); another direction it finds is the push from now on (switchPush), and one it
+   *  sets aside is gone round (pushOnSight, pushReleasedAgain). */
+  void lookAheadAgain(uint32_t id, const Eigen::Vector2d& robot, Eigen::Vector2d direction);
   /** Object id is pushed along direction (unit) from now on, latched anew: alignPush lines up for it at the next
    *  replan, which is due (redirectPush, pushOnSight). */
   void switchPush(uint32_t id, const Eigen::Vector2d& direction);
