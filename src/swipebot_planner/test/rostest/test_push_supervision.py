@@ -213,8 +213,9 @@ class TestPushSupervision(unittest.TestCase):
             nyaw = cls.yaw + w * dt
             nx = cls.x + v * dt * math.cos(nyaw)
             ny = cls.y + v * dt * math.sin(nyaw)
-            # The box does not move: the robot stops where it would press further into it, or slides along the
-            # (axis-aligned) face it would press into, as a real robot's rim slides off a corner.
+            # The box does not move (but in recheck, up to SLIDES): the robot stops where it would press further into
+            # it, or slides along the (axis-aligned) face it would press into, as a real robot's rim slides off a
+            # corner.
             pressing = cls.presses(nx, ny)
             if pressing and cls.slide(nx - cls.x, nyaw):
                 pressing = False  # the box slid ahead of the robot (recheck)
@@ -266,9 +267,8 @@ class TestPushSupervision(unittest.TestCase):
         room = SLIDES.get(cls.scenario, 0.0) - cls.slid
         if room < dx or dx <= 0.0 or math.cos(yaw) < 0.7 or cls.x > BOX[0] or not BOX[1] <= cls.y <= BOX[3]:
             return False
-        step = dx
-        BOX = (BOX[0] + step, BOX[1], BOX[2] + step, BOX[3])
-        cls.slid += step
+        BOX = (BOX[0] + dx, BOX[1], BOX[2] + dx, BOX[3])
+        cls.slid += dx
         cls.grid = cls.make_grid()
         return True
 
