@@ -1338,15 +1338,16 @@ void PlannerRos::pushReleasedAgain(const swipebot_msgs::SemanticObject& object, 
 {
   const uint32_t id = object.id;
   const Eigen::Vector2d centroid(object.centroid.x, object.centroid.y);
-  const double moved = (centroid - released_at_[id]).norm();
-  released_at_.erase(id);
+  const auto released = released_at_.find(id);
+  const double moved = (centroid - released->second).norm();
   const Eigen::Vector2d direction = latchedPush(id);
   if (direction.isZero())
   {
-    released_at_[id] = centroid;  // not lined up by alignPush (pushing along the plan): nothing to look at again yet
+    released->second = centroid;  // not lined up by alignPush (pushing along the plan): nothing to look at again yet
     return;
   }
   ROS_INFO("planner: object %u pushed %.2f m as planned (no push of it opened a way): looking ahead again", id, moved);
+  released_at_.erase(released);
   outcome_released_.erase(id);
   lookAheadAgain(id, robot, direction);
 }
@@ -1682,13 +1683,14 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       Eigen::Vector2d ahead;
       char why[64];
       const auto opens = way_opens_.find(o->id);
+      const auto released = released_at_.find(o->id);
       if (config_.node.push_outcome_on_sight && blind_.count(o->id) != 0 &&
           !world_.unseen(Eigen::Vector2d(goal_.pose.position.x, goal_.pose.position.y)))
       {
         pushOnSight(*o, robot);
       }
-      else if (config_.node.push_outcome_recheck > 0.0 && released_at_.count(o->id) != 0 &&
-               (centroid - released_at_[o->id]).norm() >= config_.node.push_outcome_recheck)
+      else if (config_.node.push_outcome_recheck > 0.0 && released != released_at_.end() &&
+               (centroid - released->second).norm() >= config_.node.push_outcome_recheck)
       {
         pushReleasedAgain(*o, robot);
       }

@@ -219,11 +219,11 @@ private:
    *  push looked ahead again (pushOpensWay) from where the object is; another direction it finds is the push from now
    *  on (alignPush lines up for it), and one it sets aside is gone round (push_outcome_on_sight). */
   void pushOnSight(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
-  /** Pushing object, released as planned (no push of it opened a way, no way round), push_outcome_recheck on from
-   *  where it was last looked at: the push looked ahead again (pushOpensWay, keep_open) from where the object is, on
-   *  the costmap as it is now, with what the robot saw while lining up and pushing (random:97, session 37: 0.26 m on,
-   *  a way round through the next object was found). Another direction it finds is the push from now on, one it sets
-   *  aside is gone round, and none releases it again from where it is. */
+  /** Pushing object, released as planned (no push of it opened a way, no way round; its id in released_at_),
+   *  push_outcome_recheck on from where it was last looked at: the push looked ahead again (pushOpensWay, keep_open)
+   * from where the object is, on the costmap as it is now, with what the robot saw while lining up and pushing
+   * (random:97, session 37: 0.26 m on, a way round through the next object was found). Another direction it finds is
+   * the push from now on, one it sets aside is gone round, and none releases it again from where it is. */
   void pushReleasedAgain(const swipebot_msgs::SemanticObject& object, const Eigen::Vector2d& robot);
   /** The push of object id latched for the goal (push_dirs_), zero when none is (pushed along the plan). */
   Eigen::Vector2d latchedPush(uint32_t id) const;
