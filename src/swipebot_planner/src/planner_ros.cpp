@@ -95,6 +95,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_soonest must be >= 0";
   }
+  if (!(push_outcome_tight_step >= 0.0) || !(push_outcome_tight_distance >= 0.0))
+  {
+    return "push_outcome_tight_step and push_outcome_tight_distance must be >= 0";
+  }
   if (!(push_outcome_off_face_angle >= 0.0) || !(push_outcome_off_face_angle < M_PI_2))
   {
     return "push_outcome_off_face_angle must be in [0, pi/2)";
@@ -170,6 +174,8 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
   get("push_outcome_soonest", n.push_outcome_soonest);
+  get("push_outcome_tight_step", n.push_outcome_tight_step);
+  get("push_outcome_tight_distance", n.push_outcome_tight_distance);
   get("push_outcome_other_route", n.push_outcome_other_route);
   get("push_peek", n.push_peek);
   get("push_peek_clearance", n.push_peek_clearance);
@@ -1276,6 +1282,45 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   {
     take(soonest->direction, soonest->how, soonest->clears_at);
     return true;
+  }
+  // None opens a way with room to spare in push_outcome_step steps: pushed as planned, the object mostly runs on into
+  // the gap ahead and jams there (random:62: push_solvable's witness pushes the box 0.3 m towards the wall, with 0.1 m
+  // to spare past it; the look-ahead grew the pushed box by 0.1 m and swept it 0.25 m at a time). The pushes looked at
+  // that the robot can stand behind are looked at again in finer steps with the pushed object not grown, and the one
+  // opening a way soonest is taken.
+  if (n.push_outcome_tight_step > 0.0 && n.push_outcome_tight_distance > 0.0)
+  {
+    PushOutcomeParams tight = params;
+    tight.step = n.push_outcome_tight_step;
+    tight.max_distance = std::min(params.max_distance, n.push_outcome_tight_distance);
+    tight.clearance = 0.0;
+    // A push no longer than the footprint margin proves nothing: the room check lets the object that far into what it
+    // touches (the two_lanes rostest: a box wall to wall, a block right ahead of it, "opened" a way pushed 0.1 m into
+    // the block).
+    tight.min_distance = params.margin;
+    std::optional<Soonest> tightest;
+    for (const Eigen::Vector2d& candidate : looked)
+    {
+      if (candidate != first && !(movable && prePushFor(*movable, candidate).free))
+      {
+        continue;
+      }
+      if (tightest)
+      {
+        tight.max_distance = tightest->clears_at - 0.5 * tight.step;  // only a way that opens sooner counts
+      }
+      const PushOutcome outcome = pushOutcome(view, id, candidate, robot, target, &outcome_planner_, tight);
+      if (outcome.clears())
+      {
+        tightest = Soonest{ candidate, " with no room to spare", outcome.clears_at };
+      }
+    }
+    if (tightest)
+    {
+      tried += "; with room to spare";
+      take(tightest->direction, tightest->how, tightest->clears_at);
+      return true;
+    }
   }
   way_opens_.erase(id);
   const double ms = (ros::WallTime::now() - started).toSec() * 1e3;

@@ -17,9 +17,9 @@ std::string PushOutcomeParams::validate() const
   {
     return "push_outcome max_distance must be >= 0";
   }
-  if (!(margin >= 0.0))
+  if (!(margin >= 0.0) || !(min_distance >= 0.0))
   {
-    return "push_outcome margin must be >= 0";
+    return "push_outcome margin and min_distance must be >= 0";
   }
   return "";
 }
@@ -305,6 +305,10 @@ PushOutcome pushOutcome(const PlanningWorld& world, uint32_t id, const Eigen::Ve
   for (int k = 1; params.step * k <= outcome.room + 1e-9; ++k)
   {
     const double distance = params.step * k;
+    if (distance <= params.min_distance + 1e-9)
+    {
+      continue;
+    }
     ++outcome.plans;
     const PlanResult result =
         freshPlan(world.withObjectAt(id, shifted(object->footprint, direction * distance), params.clearance), start,

@@ -101,13 +101,17 @@ struct NodeParams
                                          //   whose pre-push pose is free
   double push_outcome_soonest = 0.5;     // m: a push that opens a way only after more than this is weighed against the
                                       //   pushes looked at after it; the one opening a way soonest is taken (0 = off)
-  bool push_outcome_other_route = true;  // when no push opens a way and every way round pushes another object: go
-                                         //   round through the first of them if a push of it opens a way
-  bool push_peek = true;                 // while the goal is unseen, look past an object from beside its front face
-                                         //   before its first push (peekViews): what it hides comes into view first
-  double push_peek_clearance = 0.15;     // m: the robot's rim off the object's side there
-  double push_peek_max_distance = 3.0;   // m: the longest drive there that is made (a push-free one only)
-  double push_peek_timeout = 20.0;       // s: a look not done by then is given up
+  double push_outcome_tight_step = 0.1;      // m: when no push opens a way, the pushes looked at are looked at again in
+                                             //   these finer steps with no room to spare (the pushed object not grown)
+                                             //   before the object is released (0 = off)
+  double push_outcome_tight_distance = 1.0;  // m: the farthest push that second look sweeps the object
+  bool push_outcome_other_route = true;      // when no push opens a way and every way round pushes another object: go
+                                             //   round through the first of them if a push of it opens a way
+  bool push_peek = true;                     // while the goal is unseen, look past an object from beside its front face
+                                             //   before its first push (peekViews): what it hides comes into view first
+  double push_peek_clearance = 0.15;         // m: the robot's rim off the object's side there
+  double push_peek_max_distance = 3.0;       // m: the longest drive there that is made (a push-free one only)
+  double push_peek_timeout = 20.0;           // s: a look not done by then is given up
   std::string validate() const;
 };
 

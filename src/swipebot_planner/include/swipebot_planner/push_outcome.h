@@ -24,6 +24,8 @@ struct PushOutcomeParams
   double clearance = 0.1;        // m: the object is blocked grown by this, so that a way past it has room to spare (a
                                  //   one-cell gap closes at the next costmap update)
   bool alone = false;            // a way counts only if it pushes no other object (enters no other object's zone)
+  double min_distance = 0.0;     // m: a way that opens after a push no longer than this counts for nothing (within
+                                 //   margin the room check lets the object into what it touches: a wall beside it)
   std::string validate() const;  // empty when valid, else the reason
 };
 

@@ -28,7 +28,10 @@ to look at it; classified, it is approached and pushed), or "recheck" (the detou
 ahead of the robot, with a phantom -- lethal cells nothing stands in -- filling the detour above it and the corridor
 on: no push of the box opens a way and there is no way round, so it is pushed as planned; once it has slid 0.1 m the
 phantom is gone from the costmap, and the push looked at again, push_outcome_recheck, goes round the box long before
-it slides into what stops it, 1 m on).
+it slides into what stops it, 1 m on), or "tight" (the box stands in the mouth of a passage 0.6 m wide, a wall
+block right ahead of it and 0.2 m of floor below it: pushed along the plan it meets the block at once, and a push down
+opens the passage only with no room to spare -- 0.2 m, where the look-ahead's 0.25 m steps find no room and its 0.1 m
+growth no way: the second look, push_outcome_tight_step, lines the robot up above the box).
 """
 
 import math
@@ -58,6 +61,7 @@ BOXES = {
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
     "doorway": (2.5, 1.25, 3.0, 1.75),
     "recheck": (2.5, 0.2, 3.0, 1.9),
+    "tight": (2.0, 0.4, 2.6, 1.2),
 }
 # two_lanes: the inner wall and the block ahead of box 7 (x0, y0, x1, y1, lethal), and box 8 with its push cost (s).
 # doorway: the walls of a passage 0.8 m wide from x 3.0 to 4.6, the box in front of its door.
@@ -65,10 +69,16 @@ WALLS = {
     "two_lanes": [(1.8, 1.4, 4.2, 1.6), (3.0, 0.2, 3.6, 0.7)],
     "doorway": [(3.0, 0.2, 4.6, 1.1), (3.0, 1.9, 4.6, 2.8)],
     "recheck": [(2.5, 1.9, 6.0, 2.8)],  # the phantom, until the box has slid PHANTOM_UNTIL
+    # tight: the block right ahead of the box, the passage's upper wall (1.65: the passage 1.05-1.65), and a block
+    # above the box leaving 0.65 m over it (a push up opens nothing; the robot stands there to push it down).
+    "tight": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
 }
 SLIDES = {"recheck": 1.0}  # m the box slides ahead of the robot before it stops (x, along the corridor)
 PHANTOM_UNTIL = 0.1  # m slid
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
+# s: box 7's push cost where it is not 1 s (tight: dear enough that the plan goes over it and crosses only its corner)
+PUSH_COST = {"tight": 20.0}
+STARTS = {"tight": (1.0, 1.5)}  # the robot's start where it is not (1.0, 1.0)
 # x (m) from which no sensor has looked: the costmap's unknown (-1)
 UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0, "look": 3.0}
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
@@ -143,7 +153,8 @@ class TestPushSupervision(unittest.TestCase):
         BOX = BOXES[cls.scenario]
         GOAL = GOALS.get(cls.scenario, GOAL)
         cls.lock = threading.Lock()
-        cls.x, cls.y, cls.yaw = 1.0, 1.0, 0.0
+        cls.x, cls.y = STARTS.get(cls.scenario, (1.0, 1.0))
+        cls.yaw = 0.0
         cls.cmd = Twist()
         cls.feedback = []
         cls.modes = []
@@ -192,7 +203,7 @@ class TestPushSupervision(unittest.TestCase):
         msg.header.frame_id = "map"
         msg.header.stamp = rospy.Time.now()
         state = SemanticObject.STATE_TOO_HEAVY if cls.heavy else SemanticObject.STATE_MOVABLE
-        msg.objects = [] if cls.hidden else [cls.box(7, BOX, 1.0, state)]
+        msg.objects = [] if cls.hidden else [cls.box(7, BOX, PUSH_COST.get(cls.scenario, 1.0), state)]
         second = SECOND_BOX.get(cls.scenario)
         if second:
             msg.objects.append(cls.box(8, second[0], second[1], SemanticObject.STATE_MOVABLE))
@@ -335,6 +346,21 @@ class TestPushSupervision(unittest.TestCase):
                     return
             rospy.sleep(0.05)
 
+    def first_touch(self, seconds):
+        """Sends the goal and cancels it once the robot first touches the box: where it did, and a description."""
+        self.start_goal()
+        deadline = rospy.Time.now() + rospy.Duration(seconds)
+        touched = None
+        while rospy.Time.now() < deadline and touched is None:
+            with self.lock:
+                if box_distance(self.x, self.y) < ROBOT_RADIUS + 0.05:
+                    touched = (self.x, self.y)
+                modes = list(self.modes)
+            rospy.sleep(0.02)
+        self.client.cancel_goal()
+        self.assertIsNotNone(touched, "the box was not reached within %.0f s: modes %s" % (seconds, modes))
+        return touched, "robot touched the box at (%.2f, %.2f), modes %s" % (touched + (modes,))
+
     def send_goal(self):
         self.start_goal()
         finished = self.client.wait_for_result(rospy.Duration(90.0))
@@ -377,19 +403,16 @@ class TestPushSupervision(unittest.TestCase):
     def test_the_push_that_opens_a_way_soonest_is_taken(self):
         if self.scenario != "doorway":
             self.skipTest("scenario " + self.scenario)
-        self.start_goal()
-        deadline = rospy.Time.now() + rospy.Duration(40.0)
-        touched = None  # where the robot first comes to touch the box
-        while rospy.Time.now() < deadline and touched is None:
-            with self.lock:
-                if box_distance(self.x, self.y) < ROBOT_RADIUS + 0.05:
-                    touched = (self.x, self.y)
-                modes = list(self.modes)
-            rospy.sleep(0.02)
-        self.client.cancel_goal()
-        self.assertIsNotNone(touched, "the box was not reached within 40 s: modes %s" % modes)
-        where = "robot touched the box at (%.2f, %.2f), modes %s" % (touched + (modes,))
+        touched, where = self.first_touch(40.0)
         self.assertTrue(touched[1] < BOX[1] or touched[1] > BOX[3], "pushed through the passage: " + where)
+
+    def test_a_push_that_opens_a_way_with_no_room_to_spare_is_taken(self):
+        if self.scenario != "tight":
+            self.skipTest("scenario " + self.scenario)
+        touched, where = self.first_touch(40.0)
+        # Without push_outcome_tight_step no push opens a way and the box is pushed as planned, from its left, into the
+        # block ahead of it.
+        self.assertGreater(touched[1], BOX[3], "not lined up above the box to push it down: " + where)
 
     def test_heavy_box_is_reported_and_avoided(self):
         if self.scenario != "detour":

@@ -328,6 +328,70 @@ TEST(PushOutcome, AnAskewBoxBesideTheWallOpensTheWayOnlyPushedOffItsFacesAlongTh
   EXPECT_LE(along.clears_at, 3.0);
 }
 
+TEST(PushOutcome, APushWithNoRoomInTheLookAheadsStepsOpensTheWayInFinerOnes)
+{
+  // The rostest "tight" world (random:62's kind, push_outcome_tight_step): a box with 0.2 m of floor below it in the
+  // mouth of a passage 0.6 m wide (y 1.1..1.7), a wall block right ahead of it, a block above it. A push down opens the
+  // passage, but the look-ahead's 0.25 m steps find no room for it; 0.1 m steps do, sooner with the box not grown.
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  const MovableObject b = box(1, 2.0, 0.45, 2.6, 1.25, 3.0);
+  for (const MovableObject& wall :
+       { box(100, 2.6, 0.0, 3.2, 1.1, 0.0), box(101, 2.6, 1.7, 3.2, 2.5, 0.0), box(102, 2.0, 1.9, 2.6, 2.5, 0.0) })
+  {
+    markLethal(&world.costs, wall, 0.25);
+  }
+  markLethal(&world.costs, b, 0.25);
+  world.movable = { b };
+  const Eigen::Vector2d start(1.0, 1.6), goal(5.0, 0.75), down(0.0, -1.0);
+  AStarPlanner planner{ AStarParams() };
+  ASSERT_FALSE(wayAround(world, 1, start, goal, &planner, 0.0)) << "the box closes the passage's mouth";
+  const PushOutcome coarse = pushOutcome(world, 1, down, start, goal, &planner);
+  EXPECT_FALSE(coarse.clears()) << "0.25 m steps: no room below the box";
+  EXPECT_NEAR(coarse.room, 0.0, 1e-9);
+  PushOutcomeParams tight;
+  tight.step = 0.1;
+  tight.clearance = 0.0;
+  const PushOutcome fine = pushOutcome(world, 1, down, start, goal, &planner, tight);
+  EXPECT_NEAR(fine.room, 0.2, 1e-9) << "down to the floor";
+  ASSERT_TRUE(fine.clears());
+  EXPECT_LE(fine.clears_at, 0.2 + 1e-9);
+  tight.clearance = PushOutcomeParams().clearance;
+  const PushOutcome grown = pushOutcome(world, 1, down, start, goal, &planner, tight);
+  EXPECT_GT(grown.clears_at, fine.clears_at) << "grown by the look-ahead's clearance the box must go further";
+  tight.clearance = 0.0;
+  tight.min_distance = tight.margin;
+  EXPECT_TRUE(pushOutcome(world, 1, down, start, goal, &planner, tight).clears()) << "0.2 m down is beyond the margin";
+}
+
+TEST(PushOutcome, APushNoLongerThanTheFootprintMarginIntoWhatTheObjectTouchesOpensNoWay)
+{
+  // The rostest "two_lanes" world: box 1 fills the lower lane wall to wall with a block right ahead of it, box 2 the
+  // upper lane. The room check lets box 1 into the block as far as the footprint margin (the slack for a perceived
+  // footprint), and every way from there runs through box 2: in 0.1 m steps that "opens" a way after 0.1 m.
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  const MovableObject lower = box(1, 2.6, 0.25, 3.0, 1.15, 1.0), upper = box(2, 2.6, 1.35, 3.0, 2.25, 20.0);
+  for (const MovableObject& wall : { box(100, 1.8, 1.15, 4.2, 1.35, 0.0), box(101, 3.0, 0.0, 3.6, 0.6, 0.0) })
+  {
+    markLethal(&world.costs, wall, 0.25);
+  }
+  markLethal(&world.costs, lower, 0.25);
+  markLethal(&world.costs, upper, 0.25);
+  world.movable = { lower, upper };
+  const Eigen::Vector2d start(1.0, 0.7), goal(5.0, 0.7), along(1.0, 0.0);
+  AStarPlanner planner{ AStarParams() };
+  PushOutcomeParams tight;
+  tight.step = 0.1;
+  tight.clearance = 0.0;
+  const PushOutcome into = pushOutcome(world, 1, along, start, goal, &planner, tight);
+  EXPECT_NEAR(into.room, tight.margin, 1e-9) << "the block stands right ahead";
+  EXPECT_TRUE(into.clears()) << "through box 2, after a push into the block";
+  tight.min_distance = tight.margin;
+  EXPECT_FALSE(pushOutcome(world, 1, along, start, goal, &planner, tight).clears());
+  EXPECT_FALSE(pushOutcome(world, 1, along, start, goal, &planner).clears()) << "0.25 m steps: no room at all";
+}
+
 TEST(PushOutcome, AGrownFootprintMovesARectanglesFacesOut)
 {
   const std::vector<Eigen::Vector2d> grown = grownFootprint(box(1, 0.0, 0.0, 1.0, 0.5, 0.0).footprint, 0.1);
