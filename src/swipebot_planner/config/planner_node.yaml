@@ -103,10 +103,12 @@ push_outcome_soonest: 0.5       # m: a push that opens a way only after more tha
                                 #   would open one sooner and only where the robot can stand behind it: the one opening a
                                 #   way soonest is taken (the first is mostly along the corridor, into what the robot
                                 #   cannot see) (0 = off)
-push_outcome_tight_step: 0.1    # m: when no push opens a way, the pushes looked at (those the robot can stand behind)
+push_outcome_tight_step: 0.0    # m: when no push opens a way, the pushes looked at (those the robot can stand behind)
                                 #   are looked at again in these finer steps with the pushed object not grown (no room
                                 #   to spare) before it is released, pushed as planned into the gap ahead (random:62:
-                                #   the witness pushes a box 0.3 m towards the wall, 0.1 m to spare past it) (0 = off)
+                                #   the witness pushes a box 0.3 m towards the wall, 0.1 m to spare past it). 0 = off,
+                                #   the default: at 0.1 m (session 38) none of the 15 runs in which it took a push was
+                                #   reached that was not reached without it, and two that had been were lost
 push_outcome_tight_distance: 1.0  # m: the farthest push that second look sweeps the object
 push_outcome_other_route: true  # when no push opens a way and every way round the object pushes another one, that way
                                 #   is tried instead of pushing as planned: set aside, kept if the look-ahead then finds

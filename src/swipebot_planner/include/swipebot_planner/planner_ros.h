@@ -101,9 +101,9 @@ struct NodeParams
                                          //   whose pre-push pose is free
   double push_outcome_soonest = 0.5;     // m: a push that opens a way only after more than this is weighed against the
                                       //   pushes looked at after it; the one opening a way soonest is taken (0 = off)
-  double push_outcome_tight_step = 0.1;      // m: when no push opens a way, the pushes looked at are looked at again in
+  double push_outcome_tight_step = 0.0;      // m: when no push opens a way, the pushes looked at are looked at again in
                                              //   these finer steps with no room to spare (the pushed object not grown)
-                                             //   before the object is released (0 = off)
+                                             //   before the object is released (0 = off, the default: no measured gain)
   double push_outcome_tight_distance = 1.0;  // m: the farthest push that second look sweeps the object
   bool push_outcome_other_route = true;      // when no push opens a way and every way round pushes another object: go
                                              //   round through the first of them if a push of it opens a way
