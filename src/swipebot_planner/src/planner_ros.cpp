@@ -1287,7 +1287,8 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   // the gap ahead and jams there (random:62: push_solvable's witness pushes the box 0.3 m towards the wall, with 0.1 m
   // to spare past it; the look-ahead grew the pushed box by 0.1 m and swept it 0.25 m at a time). The pushes looked at
   // that the robot can stand behind are looked at again in finer steps with the pushed object not grown, and the one
-  // opening a way soonest is taken.
+  // opening a way soonest is taken. Off by default (push_outcome_tight_step 0): in session 38's runs it reached no goal
+  // that was not reached without it.
   if (n.push_outcome_tight_step > 0.0 && n.push_outcome_tight_distance > 0.0)
   {
     PushOutcomeParams tight = params;
