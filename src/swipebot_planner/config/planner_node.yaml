@@ -98,6 +98,10 @@ push_outcome_other_faces: true  # then pushes onto the faces not looked at yet, 
                                 #   push sideways, towards a wall, that opens the gap beside the object (random:62: a
                                 #   box pushed 0.3 m towards the wall, push_solvable's witness; the faces tried before
                                 #   all drove it on into the gap ahead)
+push_outcome_other_faces_max_angle: 2.1  # rad: those at most this far from the plan's crossing (about 120 degrees;
+                                #   in (pi/2, pi]): a face pushed farther back has its pre-push pose on the object's far
+                                #   side (random:62: the plan crossed the box along the corridor, the face towards the
+                                #   wall 114 degrees from it; the limit was 96 degrees before session 39)
 push_outcome_soonest: 0.5       # m: a push that opens a way only after more than this is weighed against the pushes
                                 #   looked at after it (the other faces, off them), each looked at only as far as it
                                 #   would open one sooner and only where the robot can stand behind it: the one opening a

@@ -10,7 +10,6 @@ namespace swipebot_planner
 namespace
 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kBackwards = -0.1;  // cos of about 96 degrees: a face this far from the crossing pushes back
 
 /** Convex polygons a and b meet: a vertex of one lies in (or on) the other. Empty ones meet nothing. */
 bool convexMeet(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b)
@@ -638,15 +637,15 @@ std::vector<Eigen::Vector2d> rectangleFaces(const std::vector<Eigen::Vector2d>& 
 
 std::vector<Eigen::Vector2d> otherFaces(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& crossing,
                                         const std::vector<Eigen::Vector2d>& looked,
-                                        const std::vector<Eigen::Vector2d>& jammed, double min_angle)
+                                        const std::vector<Eigen::Vector2d>& jammed, double min_angle, double max_angle)
 {
-  const double cos_min = std::cos(min_angle);
+  const double cos_min = std::cos(min_angle), cos_max = std::cos(max_angle);
   std::vector<Eigen::Vector2d> out;
   for (const Eigen::Vector2d& face : rectangleFaces(footprint))
   {
     const bool seen = std::any_of(looked.begin(), looked.end(),
                                   [&](const Eigen::Vector2d& l) { return face.dot(l.normalized()) > cos_min; });
-    if (face.dot(crossing.normalized()) > kBackwards && !seen && !nearJammed(face, jammed))
+    if (face.dot(crossing.normalized()) >= cos_max - 1e-9 && !seen && !nearJammed(face, jammed))
     {
       out.push_back(face);
     }

@@ -103,6 +103,10 @@ std::string NodeParams::validate() const
   {
     return "push_outcome_off_face_angle must be in [0, pi/2)";
   }
+  if (!(push_outcome_other_faces_max_angle > M_PI_2) || !(push_outcome_other_faces_max_angle <= M_PI))
+  {
+    return "push_outcome_other_faces_max_angle must be in (pi/2, pi]";
+  }
   if (!(push_peek_clearance >= 0.0) || !(push_peek_max_distance > 0.0) || !(push_peek_timeout > 0.0))
   {
     return "push_peek_clearance must be >= 0, push_peek_max_distance and push_peek_timeout > 0";
@@ -173,6 +177,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_outcome_recheck", n.push_outcome_recheck);
   get("push_outcome_off_face_angle", n.push_outcome_off_face_angle);
   get("push_outcome_other_faces", n.push_outcome_other_faces);
+  get("push_outcome_other_faces_max_angle", n.push_outcome_other_faces_max_angle);
   get("push_outcome_soonest", n.push_outcome_soonest);
   get("push_outcome_tight_step", n.push_outcome_tight_step);
   get("push_outcome_tight_distance", n.push_outcome_tight_distance);
@@ -1270,7 +1275,8 @@ bool PlannerRos::pushOpensWay(uint32_t id, const Eigen::Vector2d& robot, Eigen::
   if (object && n.push_outcome_other_faces && crossing.norm() > 0.5)
   {
     for (const Eigen::Vector2d& face :
-         otherFaces(footprint, crossing, looked, jammed, std::max(n.push_outcome_off_face_angle, 0.05)))
+         otherFaces(footprint, crossing, looked, jammed, std::max(n.push_outcome_off_face_angle, 0.05),
+                    n.push_outcome_other_faces_max_angle))
     {
       if (prePushFor(*movable, face).free && opens(face, " onto another face"))
       {

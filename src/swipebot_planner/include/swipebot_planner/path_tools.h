@@ -94,12 +94,13 @@ std::vector<Eigen::Vector2d> rectangleFaces(const std::vector<Eigen::Vector2d>& 
  * The faces of footprint's bounding rectangle (rectangleFaces) a look-ahead has still to look at after the pushes
  * looked (unit vectors): each more than min_angle (rad) from every one looked at (the first is the plan's crossing,
  * often 40 degrees off every face: a 45-degree test would hide the face beside it), not within 45 degrees of a jammed
- * one (nearJammed), and not back towards where the plan comes from (at most about 96 degrees from crossing: a pre-push
- * pose on the object's far side is rarely reachable).
+ * one (nearJammed), and at most max_angle (rad) from crossing: a face pushed farther back towards where the plan comes
+ * from has its pre-push pose on the object's far side, rarely reachable (the planner passes
+ * push_outcome_other_faces_max_angle).
  */
 std::vector<Eigen::Vector2d> otherFaces(const std::vector<Eigen::Vector2d>& footprint, const Eigen::Vector2d& crossing,
                                         const std::vector<Eigen::Vector2d>& looked,
-                                        const std::vector<Eigen::Vector2d>& jammed, double min_angle);
+                                        const std::vector<Eigen::Vector2d>& jammed, double min_angle, double max_angle);
 
 /**
  * The direction in which the path crosses object_id's zone (crossingDirection), snapped to the nearest face normal of

@@ -99,7 +99,9 @@ struct NodeParams
                                               //   towards the goal this far from every face tried are (0 = off)
   bool push_outcome_other_faces = true;  // then the faces not looked at yet (a short push sideways, against a wall)
                                          //   whose pre-push pose is free
-  double push_outcome_soonest = 0.5;     // m: a push that opens a way only after more than this is weighed against the
+  double push_outcome_other_faces_max_angle = 2.1;  // rad: those at most this far from the plan's crossing (about
+                                                    //   120 degrees; in (pi/2, pi])
+  double push_outcome_soonest = 0.5;  // m: a push that opens a way only after more than this is weighed against the
                                       //   pushes looked at after it; the one opening a way soonest is taken (0 = off)
   double push_outcome_tight_step = 0.0;      // m: when no push opens a way, the pushes looked at are looked at again in
                                              //   these finer steps with no room to spare (the pushed object not grown)

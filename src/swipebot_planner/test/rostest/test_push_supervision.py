@@ -31,7 +31,11 @@ phantom is gone from the costmap, and the push looked at again, push_outcome_rec
 it slides into what stops it, 1 m on), or "tight" (the box stands in the mouth of a passage 0.6 m wide, a wall
 block right ahead of it and 0.2 m of floor below it: pushed along the plan it meets the block at once, and a push down
 opens the passage only with no room to spare -- 0.2 m, where the look-ahead's 0.25 m steps find no room and its 0.1 m
-growth no way: the second look, push_outcome_tight_step, lines the robot up above the box).
+growth no way: the second look, push_outcome_tight_step, lines the robot up above the box), or "towards_wall" (the
+tight passage and blocks with 0.35 m of floor below the box and the robot starting below its level: the plan crosses
+the box up to the right, into the passage, and the one push that opens a way, 0.25 m down towards the wall, is onto
+the face 107 degrees from that crossing -- looked at since push_outcome_other_faces_max_angle, 120 degrees; with
+session 27's 96 it was not, and the box was pushed as planned, from its left, into the block ahead).
 """
 
 import math
@@ -62,6 +66,7 @@ BOXES = {
     "doorway": (2.5, 1.25, 3.0, 1.75),
     "recheck": (2.5, 0.2, 3.0, 1.9),
     "tight": (2.0, 0.4, 2.6, 1.2),
+    "towards_wall": (2.0, 0.55, 2.6, 1.2),
 }
 # two_lanes: the inner wall and the block ahead of box 7 (x0, y0, x1, y1, lethal), and box 8 with its push cost (s).
 # doorway: the walls of a passage 0.8 m wide from x 3.0 to 4.6, the box in front of its door.
@@ -72,13 +77,14 @@ WALLS = {
     # tight: the block right ahead of the box, the passage's upper wall (1.65: the passage 1.05-1.65), and a block
     # above the box leaving 0.65 m over it (a push up opens nothing; the robot stands there to push it down).
     "tight": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
+    "towards_wall": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
 }
 SLIDES = {"recheck": 1.0}  # m the box slides ahead of the robot before it stops (x, along the corridor)
 PHANTOM_UNTIL = 0.1  # m slid
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
 # s: box 7's push cost where it is not 1 s (tight: dear enough that the plan goes over it and crosses only its corner)
-PUSH_COST = {"tight": 20.0}
-STARTS = {"tight": (1.0, 1.5)}  # the robot's start where it is not (1.0, 1.0)
+PUSH_COST = {"tight": 20.0, "towards_wall": 20.0}
+STARTS = {"tight": (1.0, 1.5), "towards_wall": (1.0, 0.7)}  # the robot's start where it is not (1.0, 1.0)
 # x (m) from which no sensor has looked: the costmap's unknown (-1)
 UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0, "look": 3.0}
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
@@ -412,6 +418,14 @@ class TestPushSupervision(unittest.TestCase):
         touched, where = self.first_touch(40.0)
         # Without push_outcome_tight_step no push opens a way and the box is pushed as planned, from its left, into the
         # block ahead of it.
+        self.assertGreater(touched[1], BOX[3], "not lined up above the box to push it down: " + where)
+
+    def test_a_push_onto_a_face_far_back_from_the_plan_is_looked_at(self):
+        if self.scenario != "towards_wall":
+            self.skipTest("scenario " + self.scenario)
+        touched, where = self.first_touch(40.0)
+        # With the faces looked at only within 96 degrees of the plan's crossing no push opens a way and the box is
+        # pushed as planned, from its left, into the block ahead of it.
         self.assertGreater(touched[1], BOX[3], "not lined up above the box to push it down: " + where)
 
     def test_heavy_box_is_reported_and_avoided(self):

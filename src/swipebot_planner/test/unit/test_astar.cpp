@@ -512,14 +512,41 @@ TEST(PathTools, OtherFacesAreTheOnesNoPushLookedAtNorJammedNorBackwards)
   const Eigen::Vector2d crossing = std::cos(off) * -v + std::sin(off) * u;
   const auto has = [](const std::vector<Eigen::Vector2d>& faces, const Eigen::Vector2d& f)
   { return std::any_of(faces.begin(), faces.end(), [&](const Eigen::Vector2d& g) { return g.dot(f) > 0.999; }); };
-  std::vector<Eigen::Vector2d> faces = swipebot_planner::otherFaces(box, crossing, { crossing }, {}, 0.26);
+  const double max_angle = 2.1;  // about 120 degrees: -u is 130 degrees from the crossing, v 140
+  std::vector<Eigen::Vector2d> faces = swipebot_planner::otherFaces(box, crossing, { crossing }, {}, 0.26, max_angle);
   EXPECT_TRUE(has(faces, -v));
   EXPECT_TRUE(has(faces, u));
   EXPECT_FALSE(has(faces, -u));
   EXPECT_FALSE(has(faces, v));
   // Looked at already, or jammed: not again.
-  faces = swipebot_planner::otherFaces(box, crossing, { crossing, u }, { -v }, 0.26);
+  faces = swipebot_planner::otherFaces(box, crossing, { crossing, u }, { -v }, 0.26, max_angle);
   EXPECT_TRUE(faces.empty());
+}
+
+TEST(PathTools, OtherFacesReachAsFarBackAsTheMaxAngle)
+{
+  // random:62 (session 39): the plan crosses a box along the corridor, and the face towards the wall, the one to push
+  // it onto, lies 114 degrees from that crossing: beyond session 27's 96 degrees, within 120.
+  const Eigen::Vector2d u(1.0, 0.0), v(0.0, 1.0);
+  const std::vector<Eigen::Vector2d> box = { 0.3 * u + 0.2 * v, -0.3 * u + 0.2 * v, -0.3 * u - 0.2 * v,
+                                             0.3 * u - 0.2 * v };
+  const double along = 24.0 * M_PI / 180.0;
+  const Eigen::Vector2d crossing(std::cos(along), std::sin(along));  // u is 24 degrees from it, v 66, -v 114, -u 156
+  const auto has = [](const std::vector<Eigen::Vector2d>& faces, const Eigen::Vector2d& f)
+  { return std::any_of(faces.begin(), faces.end(), [&](const Eigen::Vector2d& g) { return g.dot(f) > 0.999; }); };
+  const std::vector<Eigen::Vector2d> within_96 =
+      swipebot_planner::otherFaces(box, crossing, { crossing }, {}, 0.26, std::acos(-0.1));
+  EXPECT_EQ(within_96.size(), 2u);
+  EXPECT_TRUE(has(within_96, u));
+  EXPECT_TRUE(has(within_96, v));
+  const std::vector<Eigen::Vector2d> within_120 =
+      swipebot_planner::otherFaces(box, crossing, { crossing }, {}, 0.26, 2.1);
+  EXPECT_EQ(within_120.size(), 3u);
+  EXPECT_TRUE(has(within_120, -v));
+  EXPECT_FALSE(has(within_120, -u));
+  // Straight back only with the widest limit, pi.
+  EXPECT_FALSE(has(swipebot_planner::otherFaces(box, u, { u }, {}, 0.26, 2.1), -u));
+  EXPECT_TRUE(has(swipebot_planner::otherFaces(box, u, { u }, {}, 0.26, M_PI), -u));
 }
 
 TEST(PathTools, PushDirectionAvoidsDrivingTheObjectIntoAnObstacle)
