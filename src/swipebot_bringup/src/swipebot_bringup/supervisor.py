@@ -1,9 +1,13 @@
 """Start, watch and stop a set of child processes (ROS-free).
 
 Each child runs in its own process group so that stopping it also stops what
-it spawned (rosrun wrappers, roscore's rosmaster and rosout). ``stop_all``
-sends SIGINT (ROS nodes shut down cleanly on it), then SIGTERM, then SIGKILL,
-in reverse start order, and waits for every group to be gone: no orphans.
+it spawned (rosrun wrappers). ``stop_all`` sends SIGINT (ROS nodes shut down
+cleanly on it), then SIGTERM, then SIGKILL, in reverse start order, and waits
+for every group to be gone. What a child started in a session of its own
+(roslaunch starts roscore's rosmaster and rosout with ``setsid``) is not in its
+group: it is collected before the signals and stopped the same way once the
+group is gone, so that a roscore killed before it stopped its master leaves no
+orphan rosmaster.
 """
 
 from __future__ import annotations
@@ -80,6 +84,7 @@ class Supervisor:
         return [c for c in self.children if c.returncode is not None]
 
     def stop(self, child: Child, timeout: float = 5.0) -> None:
+        spawned = _descendants(child.process.pid)  # before the signals: once their parent is gone, init adopts them
         for sig, wait in ((signal.SIGINT, timeout), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
             if not _group_alive(child.process.pid):
                 break
@@ -92,6 +97,17 @@ class Supervisor:
                 child.process.poll()
                 time.sleep(0.05)
         child.process.poll()
+        for pid, started in spawned:  # those in sessions of their own; the group's are gone with it
+            for sig, wait in ((signal.SIGINT, 2.0), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
+                if not _same_live_process(pid, started):
+                    break
+                try:
+                    os.kill(pid, sig)
+                except ProcessLookupError:
+                    break
+                deadline = time.monotonic() + wait
+                while time.monotonic() < deadline and _same_live_process(pid, started):
+                    time.sleep(0.05)
 
     def stop_all(self, timeout: float = 5.0) -> None:
         for child in reversed(self.children):
@@ -104,6 +120,44 @@ class Supervisor:
         self.stop_all()
 
 
+def _proc_stat(pid: int) -> list[str] | None:
+    """The fields of /proc/pid/stat after the command name (fields[0] = state, [1] = ppid, [2] = pgrp, [19] =
+    start time in clock ticks), None when there is no such process."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            return f.read().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+
+
+def _descendants(pid: int) -> list[tuple[int, str]]:
+    """The live descendants of pid (by parent pid, whatever their process group or session), each with its start
+    time, so that a pid reused later is not taken for it."""
+    children: dict[int, list[int]] = {}
+    started: dict[int, str] = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        fields = _proc_stat(int(entry))
+        if fields is None or len(fields) < 20 or fields[0] == "Z":
+            continue
+        children.setdefault(int(fields[1]), []).append(int(entry))
+        started[int(entry)] = fields[19]
+    out: list[tuple[int, str]] = []
+    todo = list(children.get(pid, []))
+    while todo:
+        p = todo.pop()
+        out.append((p, started[p]))
+        todo.extend(children.get(p, []))
+    return out
+
+
+def _same_live_process(pid: int, started: str) -> bool:
+    """True while pid is the process that started at started and is not a zombie."""
+    fields = _proc_stat(pid)
+    return fields is not None and len(fields) >= 20 and fields[0] != "Z" and fields[19] == started
+
+
 def _group_alive(pgid: int) -> bool:
     """True while any non-zombie process of the group exists."""
     return _group_has_live_member(pgid)
@@ -113,12 +167,7 @@ def _group_has_live_member(pgid: int) -> bool:
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
             continue
-        try:
-            with open("/proc/%s/stat" % entry) as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        # fields[0] = state, fields[2] = pgrp
-        if int(fields[2]) == pgid and fields[0] != "Z":
+        fields = _proc_stat(int(entry))
+        if fields is not None and int(fields[2]) == pgid and fields[0] != "Z":
             return True
     return False

@@ -23,24 +23,45 @@ def test_dead_required_child_is_reported_by_name(tmp_path):
     assert not sup.dead() or all(c.returncode is not None for c in sup.children)
 
 
-def test_stop_all_kills_grandchildren(tmp_path):
-    pid_file = tmp_path / "grandchild.pid"
+def _parent_of_a_sleeper(sup, tmp_path, own_session=False, deaf=False):
+    """Starts a child that starts a 60 s sleeper (in a session of its own with own_session; the child ignoring
+    SIGINT and SIGTERM with deaf): the child and the sleeper's pid."""
+    pid_file = tmp_path / "sleeper.pid"
     script = (
-        "import subprocess, sys, time\n"
-        "p = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(60)'])\n"
-        "open(%r, 'w').write(str(p.pid))\n"
-        "time.sleep(60)\n" % str(pid_file)
+        "import signal, subprocess, sys, time\n"
+        + (
+            "signal.signal(signal.SIGINT, signal.SIG_IGN)\nsignal.signal(signal.SIGTERM, signal.SIG_IGN)\n"
+            if deaf
+            else ""
+        )
+        + "p = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(60)'], start_new_session=%r)\n"
+        % own_session
+        + "open(%r, 'w').write(str(p.pid))\ntime.sleep(60)\n" % str(pid_file)
     )
-    sup = Supervisor(log_dir=str(tmp_path))
     child = sup.start("parent", [sys.executable, "-c", script])
     deadline = time.time() + 10
     while not pid_file.exists() or not pid_file.read_text():
         assert time.time() < deadline
         time.sleep(0.05)
-    grandchild = int(pid_file.read_text())
+    return child, int(pid_file.read_text())
+
+
+def test_stop_all_kills_grandchildren(tmp_path):
+    sup = Supervisor(log_dir=str(tmp_path))
+    child, grandchild = _parent_of_a_sleeper(sup, tmp_path)
     sup.stop_all(timeout=2.0)
     assert not _group_alive(child.process.pid)
     assert not _running(grandchild)
+
+
+def test_stop_all_stops_what_a_child_started_in_a_session_of_its_own(tmp_path):
+    # roslaunch starts roscore's rosmaster with setsid: not in roscore's process group. A roscore killed before it
+    # stops its master (here: a child deaf to SIGINT and SIGTERM, so SIGKILLed) must not leave the master behind.
+    sup = Supervisor(log_dir=str(tmp_path))
+    child, master = _parent_of_a_sleeper(sup, tmp_path, own_session=True, deaf=True)
+    sup.stop_all(timeout=0.5)
+    assert not _group_alive(child.process.pid)
+    assert not _running(master), "what the child started in a session of its own outlived it"
 
 
 def _running(pid):
