@@ -17,7 +17,7 @@ import os
 import signal
 import subprocess
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 
 @dataclasses.dataclass
@@ -85,29 +85,19 @@ class Supervisor:
 
     def stop(self, child: Child, timeout: float = 5.0) -> None:
         spawned = _descendants(child.process.pid)  # before the signals: once their parent is gone, init adopts them
-        for sig, wait in ((signal.SIGINT, timeout), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
-            if not _group_alive(child.process.pid):
-                break
-            try:
-                os.killpg(child.process.pid, sig)
-            except ProcessLookupError:
-                break
-            deadline = time.monotonic() + wait
-            while time.monotonic() < deadline and _group_alive(child.process.pid):
-                child.process.poll()
-                time.sleep(0.05)
+
+        def group_alive() -> bool:
+            child.process.poll()  # reaped, the leader no longer counts
+            return _group_alive(child.process.pid)
+
+        _signal_until_gone(lambda sig: os.killpg(child.process.pid, sig), group_alive, timeout)
         child.process.poll()
         for pid, started in spawned:  # those in sessions of their own; the group's are gone with it
-            for sig, wait in ((signal.SIGINT, 2.0), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
-                if not _same_live_process(pid, started):
-                    break
-                try:
-                    os.kill(pid, sig)
-                except ProcessLookupError:
-                    break
-                deadline = time.monotonic() + wait
-                while time.monotonic() < deadline and _same_live_process(pid, started):
-                    time.sleep(0.05)
+            _signal_until_gone(
+                lambda sig, pid=pid: os.kill(pid, sig),
+                lambda pid=pid, started=started: _same_live_process(pid, started),
+                2.0,
+            )
 
     def stop_all(self, timeout: float = 5.0) -> None:
         for child in reversed(self.children):
@@ -118,6 +108,21 @@ class Supervisor:
 
     def __exit__(self, *exc) -> None:
         self.stop_all()
+
+
+def _signal_until_gone(send: Callable[[int], None], alive: Callable[[], bool], first_wait: float) -> None:
+    """SIGINT, then SIGTERM, then SIGKILL through send, each while alive() holds, waiting first_wait s after the
+    first and 2 s after the others for it to stop holding."""
+    for sig, wait in ((signal.SIGINT, first_wait), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
+        if not alive():
+            return
+        try:
+            send(sig)
+        except ProcessLookupError:
+            return
+        deadline = time.monotonic() + wait
+        while time.monotonic() < deadline and alive():
+            time.sleep(0.05)
 
 
 def _proc_stat(pid: int) -> list[str] | None:

@@ -77,8 +77,8 @@ WALLS = {
     # tight: the block right ahead of the box, the passage's upper wall (1.65: the passage 1.05-1.65), and a block
     # above the box leaving 0.65 m over it (a push up opens nothing; the robot stands there to push it down).
     "tight": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
-    "towards_wall": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
 }
+WALLS["towards_wall"] = WALLS["tight"]  # the same passage and blocks, the box higher above the wall
 SLIDES = {"recheck": 1.0}  # m the box slides ahead of the robot before it stops (x, along the corridor)
 PHANTOM_UNTIL = 0.1  # m slid
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
