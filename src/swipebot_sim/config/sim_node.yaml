@@ -14,7 +14,7 @@ semantic_classes: ""       # path to semantic_classes.yaml; "" = swipebot_msgs' 
 robot:
   radius: 0.25             # m, body radius (the URDF's geometry)
   wheel_radius: 0.08       # m (URDF)
-  wheel_separation: 0.40   # m, distance between the wheel contact points (URDF)
+  wheel_separation: 0.32   # m, distance between the wheel contact points (the URDF's; checked at start)
   gear_ratio: 20.0         # motor turns per wheel turn
   torque_constant: 0.05    # N·m/A at the motor shaft
   no_load_current: 0.2     # A drawn at zero torque

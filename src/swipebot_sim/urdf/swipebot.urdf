@@ -4,8 +4,12 @@
      z up). The body is a lower deck, a central column and an upper deck: the Hokuyo LIDAR sits in the
      slot between the decks (z = 0.22 m) so its 270° fan clears the robot's own column. The RealSense
      D435 colour camera sits on a mast at the front, pitched 30° down. Wheels: radius 0.08 m, track
-     0.40 m; the casters clear the floor by 2 mm, so the robot's weight rests on the driven wheels (the
-     traction exceeds the motor torque limit: a push against a heavy object stalls the motors). -->
+     0.32 m; the casters clear the floor by 2 mm, so the robot's weight rests on the driven wheels (the
+     traction exceeds the motor torque limit: a push against a heavy object stalls the motors). The
+     wheels' collision spheres end 1 cm inside the body's 0.25 m radius: whatever the robot brushes
+     touches the low-friction body, never a spinning high-friction wheel, which climbs it and tips the
+     robot (at the former 0.40 m track they stuck out 3 cm: grazing a wall at 6-20° tipped the robot
+     4-10°, and the corridor runs tipped it up to 35°). -->
 <robot name="swipebot">
   <material name="body_grey"><color rgba="0.55 0.57 0.6 1"/></material>
   <material name="deck_white"><color rgba="0.9 0.9 0.88 1"/></material>
@@ -68,7 +72,7 @@
   <joint name="left_wheel_joint" type="continuous">
     <parent link="base_link"/>
     <child link="left_wheel_link"/>
-    <origin xyz="0 0.20 0.08" rpy="-1.5707963 0 0"/>
+    <origin xyz="0 0.16 0.08" rpy="-1.5707963 0 0"/>
     <axis xyz="0 0 1"/>
   </joint>
 
@@ -88,7 +92,7 @@
   <joint name="right_wheel_joint" type="continuous">
     <parent link="base_link"/>
     <child link="right_wheel_link"/>
-    <origin xyz="0 -0.20 0.08" rpy="-1.5707963 0 0"/>
+    <origin xyz="0 -0.16 0.08" rpy="-1.5707963 0 0"/>
     <axis xyz="0 0 1"/>
   </joint>
 

@@ -31,7 +31,7 @@ class RobotParams:
 
     radius: float = 0.25
     wheel_radius: float = 0.08
-    wheel_separation: float = 0.40
+    wheel_separation: float = 0.32
     gear_ratio: float = 20.0
     torque_constant: float = 0.05
     no_load_current: float = 0.2
@@ -94,6 +94,7 @@ class Robot:
             self.joint_index[info[1].decode()] = j
             self.link_index[info[12].decode()] = j
         self.wheels = [self.joint_index[n] for n in WHEEL_JOINTS]
+        self._check_wheels()
         self._inertial_offset = np.asarray(pb.getDynamicsInfo(self.body, -1, physicsClientId=client)[3])
         for link in range(-1, pb.getNumJoints(self.body, physicsClientId=client)):
             pb.changeDynamics(
@@ -111,6 +112,19 @@ class Robot:
         for j in self.wheels:
             pb.changeDynamics(self.body, j, lateralFriction=params.wheel_friction, physicsClientId=client)
         self.reset(Pose2D())
+
+    def _check_wheels(self) -> None:
+        """The drive model's wheel_radius and wheel_separation are the URDF's: odometry and the wheel speeds
+        follow from them, so a mismatch is refused with both values."""
+        frames = [np.asarray(pb.getJointInfo(self.body, j, physicsClientId=self.client)[14]) for j in self.wheels]
+        track = float(np.linalg.norm(frames[0] - frames[1]))
+        radii = [pb.getCollisionShapeData(self.body, j, physicsClientId=self.client)[0][3][0] for j in self.wheels]
+        for name, model, urdf in (
+            ("wheel_separation", self.params.wheel_separation, track),
+            ("wheel_radius", self.params.wheel_radius, max(radii)),
+        ):
+            if abs(model - urdf) > 1e-6:
+                raise ValueError("robot.%s: %.3f m, but the URDF (%s) has %.3f m" % (name, model, URDF_PATH, urdf))
 
     # -- pose ---------------------------------------------------------------------------------
     def reset(self, pose: Pose2D) -> None:

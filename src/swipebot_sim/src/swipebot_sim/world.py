@@ -145,7 +145,11 @@ class World:
         pb.setTimeStep(self.dt, physicsClientId=self.client)
         self.rng = np.random.default_rng(seed)
         self.bank = render.TextureBank(self.client)
-        self.robot = Robot(self.client, self.params.robot, self.rng)
+        try:
+            self.robot = Robot(self.client, self.params.robot, self.rng)
+        except ValueError:
+            pb.disconnect(physicsClientId=self.client)  # refused (the drive model against the URDF)
+            raise
         self.lidar = Lidar(self.params.lidar, self.rng)
         self.time = 0.0
         self.step_count = 0

@@ -1,9 +1,12 @@
-"""Pushing: a light box slides along, a loaded box stalls the motors at their current limit."""
+"""Pushing: a light box slides along, a loaded box stalls the motors at their current limit; brushing a wall
+touches it with the body, not the wheels."""
+
+import math
 
 import pytest
 
 from swipebot_sim.scenario import ObjectSpec, Pose2D, Scenario
-from swipebot_sim.world import World
+from swipebot_sim.world import World, WorldParams
 
 
 def push_world(mass):
@@ -59,3 +62,48 @@ def test_watchdog_stops_the_robot():
         x = world.robot_pose().x
         world.step(int(10.0 * world.params.physics_rate_hz))  # stopped means stopped: no creep
         assert abs(world.robot_pose().x - x) < 5e-4
+
+
+def wall_world(gap, robot_yaw=0.0):
+    """A heavy 4 m box whose long face runs along x, gap m below the robot's rim (robot at the origin)."""
+    wall = ObjectSpec("wall", "box", (4.0, 0.4, 0.45), 90.0, Pose2D(1.5, -(0.25 + gap + 0.2), 0.0), 0.5)
+    return World(Scenario("graze", Pose2D(0.0, 0.0, robot_yaw), Pose2D(3.0, 0.0, 0.0), (wall,)))
+
+
+def drive_tilt(world, seconds, v=0.3):
+    """Drive straight for seconds; the body's largest tilt from upright on the way (degrees)."""
+    tilt = 0.0
+    for _ in range(int(seconds * world.params.physics_rate_hz)):
+        world.set_cmd_vel(v, 0.0)
+        world.step()
+        _, roll, pitch = world.attitude()
+        tilt = max(tilt, math.degrees(math.acos(math.cos(roll) * math.cos(pitch))))
+    return tilt
+
+
+@pytest.mark.parametrize("gap", [0.02, 0.01])
+def test_passing_a_wall_with_the_rim_clear_touches_nothing(gap):
+    # The wheels lie inside the body's radius: with the rim 1-2 cm clear of a wall the robot drives past it.
+    # (With the wheels' collision spheres 3 cm out of the body, session 39's robot, they caught the wall's
+    # end and the robot stopped there, tipped 4-16 degrees.)
+    with wall_world(gap) as world:
+        tilt = drive_tilt(world, 4.0)
+        assert world.robot_pose().x > 1.1
+        assert world.pop_contacts() == []
+        assert tilt < 2.0
+
+
+@pytest.mark.parametrize("angle", [0.1, 0.2, 0.35])
+def test_driving_into_a_wall_at_a_shallow_angle_keeps_the_robot_upright(angle):
+    # What touches the wall is the body (low friction), not a spinning wheel that climbs it (4-10 degrees before).
+    with wall_world(0.05, robot_yaw=-angle) as world:
+        tilt = drive_tilt(world, 4.0)
+        assert [c.name for c in world.pop_contacts()][:1] == ["wall"]
+        assert tilt < 2.0
+
+
+def test_the_drive_model_must_match_the_urdf():
+    params = WorldParams()
+    params.robot.wheel_separation = 0.40
+    with pytest.raises(ValueError, match=r"robot.wheel_separation: 0.400 m, but the URDF .* has 0.320 m"):
+        World(Scenario("t", Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0), ()), params)
