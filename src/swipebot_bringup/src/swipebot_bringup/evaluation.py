@@ -23,7 +23,7 @@ import numpy as np
 PUSH_THRESHOLD_M = 0.05
 """An object whose centroid moved further than this counts as pushed."""
 FRAGILE_MOVED_M = 0.02  # a fragile object displaced farther than this (by anything) was disturbed
-TIPPED_DEG = 10.0  # a body tilted farther than this from upright drove onto what it pushed against
+TIPPED_DEG = 10.0  # a body tilted farther than this from upright climbed onto something
 ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim config: 2 x 2.8 N m / 0.08 m)
 MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
 
@@ -82,8 +82,10 @@ class RunRecord:
     # excess is perception's churn (phantoms, an object relabelled or lost and found again under a new id).
     tracked_objects: int | None = None
     # The body's largest tilt from upright over the run (tf map -> base_link, which carries roll and pitch), degrees:
-    # a robot wedged against an object climbs onto it (random:198: 15-34 degrees).
+    # a robot wedged against an object climbs onto it (random:198: 15-34 degrees; random:66, 90, 252 in session 40:
+    # a wheel that stuck out of the body climbing a box it brushed).
     max_tilt_deg: float | None = None
+    max_tilt_at: tuple[float, float, float] | None = None  # (sim time s, x, y) in map where the body tilted most
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -95,6 +97,8 @@ class RunRecord:
         data["objects_end"] = {k: _pose(v) for k, v in data["objects_end"].items()}
         data["contacts"] = [Contact(**c) for c in data["contacts"]]
         data["trajectory"] = [tuple(p) for p in data["trajectory"]]
+        if data.get("max_tilt_at") is not None:
+            data["max_tilt_at"] = tuple(data["max_tilt_at"])
         return RunRecord(**data)
 
 

@@ -116,6 +116,7 @@ class Recorder:
         self.lock = threading.Lock()
         self.trajectory: list[tuple] = []
         self.max_tilt_deg = 0.0  # the body's largest tilt from upright (tf carries roll and pitch)
+        self.max_tilt_at: tuple[float, float, float] | None = None  # (stamp, x, y) of it
         self.contacts: list[ev.Contact] = []
         self.first_objects = None
         self.last_objects = None
@@ -155,8 +156,10 @@ class Recorder:
         up = 1 - 2 * (q.x * q.x + q.y * q.y)  # the z component of the body's z axis
         tilt = math.degrees(math.acos(max(-1.0, min(1.0, up))))
         with self.lock:
-            self.max_tilt_deg = max(self.max_tilt_deg, tilt)
             stamp = t.header.stamp.to_sec()
+            if tilt > self.max_tilt_deg:
+                self.max_tilt_deg = tilt
+                self.max_tilt_at = (stamp, t.transform.translation.x, t.transform.translation.y)
             if not self.trajectory or stamp > self.trajectory[-1][0]:
                 self.trajectory.append((stamp, t.transform.translation.x, t.transform.translation.y, yaw))
 
@@ -629,6 +632,7 @@ class Bringup:
                 feedback=list(recorder.feedback),
                 tracked_objects=len(recorder.tracked_ids),
                 max_tilt_deg=round(recorder.max_tilt_deg, 1),
+                max_tilt_at=None if recorder.max_tilt_at is None else tuple(round(v, 2) for v in recorder.max_tilt_at),
             )
 
     def _shutdown(self) -> None:
@@ -668,7 +672,7 @@ class Bringup:
         outcome = "SUCCEEDED" if record.success else "FAILED"
         print(
             "bringup: %s %s: %s; time to goal %s s, path %.2f m, pushed [%s], fragile contacts %d, fragile moved %d,"
-            " max tilt %s°, INS %.3f"
+            " max tilt %s°%s, INS %.3f"
             % (
                 outcome,
                 self.opts.scenario,
@@ -679,6 +683,9 @@ class Bringup:
                 m.fragile_contacts,
                 m.fragile_moved,
                 "—" if record.max_tilt_deg is None else "%.0f" % record.max_tilt_deg,
+                ""
+                if record.max_tilt_at is None or not record.max_tilt_deg or record.max_tilt_deg <= ev.TIPPED_DEG
+                else " at %.1f s, (%.2f, %.2f)" % record.max_tilt_at,
                 m.ins,
             ),
             flush=True,

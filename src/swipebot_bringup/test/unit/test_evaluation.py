@@ -1,5 +1,7 @@
 """Run metrics: path length, pushes, contacts and the INS formula on known cases."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -155,6 +157,8 @@ def test_summary_and_table():
     assert "| tipped > 10° |" in ev.markdown_table([s])
     assert "| 0 | 0 | 2 |" in ev.markdown_table([s]).splitlines()[2]  # fragile contacts, moved, tipped
     assert ev.RunRecord.from_dict(record(max_tilt_deg=16.5).to_dict()).max_tilt_deg == 16.5
+    tipped = record(max_tilt_deg=16.5, max_tilt_at=(14.5, 1.0, -0.2))
+    assert ev.RunRecord.from_dict(json.loads(json.dumps(tipped.to_dict()))).max_tilt_at == (14.5, 1.0, -0.2)
 
 
 def test_the_run_picture_is_framed_to_the_corridor(tmp_path):
@@ -201,6 +205,26 @@ def test_the_run_picture_shows_what_the_camera_saw_as_background(tmp_path):
     background = np.zeros_like(data)
     background[20:40, 60:100] = 100  # a 2 m x 1 m block
     assert brown_pixels(dict(costmap, background=background)) > 500
+
+
+def test_the_run_picture_marks_where_the_robot_tipped(tmp_path):
+    # A run tipped farther than TIPPED_DEG gets a black cross where the body tilted most; a level one does not.
+    import matplotlib.image
+
+    from swipebot_bringup import plots
+    from swipebot_sim.scenario import load_scenario
+
+    scenario = load_scenario("paper_1")
+
+    def black_pixels(tilt):
+        rec = record(trajectory=[(0.0, 0.0, 0.0, 0.0), (10.0, 3.0, 0.4, 0.0)], max_tilt_deg=tilt)
+        rec.max_tilt_at = (5.0, 1.5, 0.2)
+        path = tmp_path / "run.png"
+        plots.plot_run(rec, scenario, str(path))
+        rgb = matplotlib.image.imread(str(path))[..., :3]
+        return int((rgb.max(axis=2) < 0.1).sum())
+
+    assert black_pixels(18.0) > black_pixels(ev.TIPPED_DEG) + 40  # the cross (and its legend entry)
 
 
 def test_a_run_that_dies_unrecorded_is_not_read_from_an_earlier_batch(tmp_path, monkeypatch):
