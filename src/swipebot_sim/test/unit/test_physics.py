@@ -107,3 +107,16 @@ def test_the_drive_model_must_match_the_urdf():
     params.robot.wheel_separation = 0.40
     with pytest.raises(ValueError, match=r"robot.wheel_separation: 0.400 m, but the URDF .* has 0.320 m"):
         World(Scenario("t", Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0), ()), params)
+
+
+def test_the_wheels_lie_inside_the_body():
+    # The costmap and the planner take the robot to be a disc of robot.radius: nothing that turns may reach past it.
+    import pybullet as pb
+
+    with World(Scenario("t", Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0), ())) as world:
+        robot = world.robot
+        for joint in robot.wheels:
+            frame = pb.getJointInfo(robot.body, joint, physicsClientId=world.client)[14]  # in base_link
+            sphere = pb.getCollisionShapeData(robot.body, joint, physicsClientId=world.client)[0]
+            assert sphere[2] == pb.GEOM_SPHERE
+            assert math.hypot(frame[0], frame[1]) + sphere[3][0] <= robot.params.radius - 0.005
