@@ -115,15 +115,20 @@ class Robot:
 
     def _check_wheels(self) -> None:
         """The drive model's wheel_radius and wheel_separation are the URDF's: odometry and the wheel speeds
-        follow from them, so a mismatch is refused with both values."""
+        follow from them, so a mismatch is refused with both values. The track is the distance between the wheel
+        joints; a wheel's radius half the height of its collision shape's bounding box, as loaded (whatever the
+        shape: pybullet loads a URDF cylinder as a mesh, with a collision margin of a few mm)."""
         frames = [np.asarray(pb.getJointInfo(self.body, j, physicsClientId=self.client)[14]) for j in self.wheels]
         track = float(np.linalg.norm(frames[0] - frames[1]))
-        radii = [pb.getCollisionShapeData(self.body, j, physicsClientId=self.client)[0][3][0] for j in self.wheels]
-        for name, model, urdf in (
-            ("wheel_separation", self.params.wheel_separation, track),
-            ("wheel_radius", self.params.wheel_radius, max(radii)),
+        radius = max(
+            0.5 * (hi[2] - lo[2])
+            for lo, hi in (pb.getAABB(self.body, j, physicsClientId=self.client) for j in self.wheels)
+        )
+        for name, model, urdf, tolerance in (
+            ("wheel_separation", self.params.wheel_separation, track, 1e-6),
+            ("wheel_radius", self.params.wheel_radius, radius, 0.005),
         ):
-            if abs(model - urdf) > 1e-6:
+            if abs(model - urdf) > tolerance:
                 raise ValueError("robot.%s: %.3f m, but the URDF (%s) has %.3f m" % (name, model, URDF_PATH, urdf))
 
     # -- pose ---------------------------------------------------------------------------------

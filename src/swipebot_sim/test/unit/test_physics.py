@@ -102,10 +102,17 @@ def test_driving_into_a_wall_at_a_shallow_angle_keeps_the_robot_upright(angle):
         assert tilt < 2.0
 
 
-def test_the_drive_model_must_match_the_urdf():
+@pytest.mark.parametrize(
+    "key, value, message",
+    [
+        ("wheel_separation", 0.40, r"robot.wheel_separation: 0.400 m, but the URDF .* has 0.320 m"),
+        ("wheel_radius", 0.10, r"robot.wheel_radius: 0.100 m, but the URDF .* has 0.080 m"),
+    ],
+)
+def test_the_drive_model_must_match_the_urdf(key, value, message):
     params = WorldParams()
-    params.robot.wheel_separation = 0.40
-    with pytest.raises(ValueError, match=r"robot.wheel_separation: 0.400 m, but the URDF .* has 0.320 m"):
+    setattr(params.robot, key, value)
+    with pytest.raises(ValueError, match=message):
         World(Scenario("t", Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0), ()), params)
 
 
