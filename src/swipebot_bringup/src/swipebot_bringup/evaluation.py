@@ -28,6 +28,11 @@ ROBOT_PUSH_FORCE_N = 70.0  # the simulated drive's stall force (swipebot_sim con
 MIN_CLEARANCE_M = 0.05  # a solvable run whose way leaves less than this beyond the robot radius is a tight one
 
 
+def tipped(max_tilt_deg: float | None) -> bool:
+    """A run whose body tilted farther than TIPPED_DEG from upright (False when the tilt was not measured)."""
+    return max_tilt_deg is not None and max_tilt_deg > TIPPED_DEG
+
+
 @dataclasses.dataclass
 class ObjectPose:
     name: str
@@ -351,7 +356,7 @@ def summarize(rows: Sequence[RunMetrics]) -> list[dict]:
                 "mean_objects_pushed": float(np.mean([r.objects_pushed for r in items])),
                 "fragile_contacts": int(sum(r.fragile_contacts for r in items)),
                 "fragile_moved": int(sum(r.fragile_moved for r in items)),
-                "tipped_runs": sum(1 for r in items if r.max_tilt_deg is not None and r.max_tilt_deg > TIPPED_DEG),
+                "tipped_runs": sum(1 for r in items if tipped(r.max_tilt_deg)),
                 "mean_ins": float(np.mean([r.ins for r in items])),
                 "failed_way_open": sum(1 for r in items if not r.success and r.way_open_at_end),
                 # Object ids the costmap published per true object (1.0: every object one id, no phantom).

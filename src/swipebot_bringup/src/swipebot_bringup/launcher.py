@@ -683,9 +683,9 @@ class Bringup:
                 m.fragile_contacts,
                 m.fragile_moved,
                 "—" if record.max_tilt_deg is None else "%.0f" % record.max_tilt_deg,
-                ""
-                if record.max_tilt_at is None or not record.max_tilt_deg or record.max_tilt_deg <= ev.TIPPED_DEG
-                else " at %.1f s, (%.2f, %.2f)" % record.max_tilt_at,
+                " at %.1f s, (%.2f, %.2f)" % record.max_tilt_at
+                if record.max_tilt_at is not None and ev.tipped(record.max_tilt_deg)
+                else "",
                 m.ins,
             ),
             flush=True,

@@ -103,7 +103,7 @@ def plot_run(record: ev.RunRecord, scenario, path: str, costmap: dict | None = N
         xs = [p[1] for p in record.trajectory]
         ys = [p[2] for p in record.trajectory]
         ax.plot(xs, ys, "-", color="#d62728", lw=1.8, label="robot (ground truth)")
-    if record.max_tilt_at is not None and record.max_tilt_deg is not None and record.max_tilt_deg > ev.TIPPED_DEG:
+    if record.max_tilt_at is not None and ev.tipped(record.max_tilt_deg):
         _, x, y = record.max_tilt_at
         ax.plot(x, y, "X", color="#000000", ms=9, label="tipped %.0f°" % record.max_tilt_deg)
     m = ev.metrics(record)
