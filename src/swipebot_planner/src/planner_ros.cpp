@@ -65,9 +65,9 @@ std::string NodeParams::validate() const
     return "push_jam_distance must be > 0, push_max_jams, push_max_jams_moved, push_max_line_ups, "
            "push_redirect_distance and push_block_distance >= 0";
   }
-  if (push_heavy_retries < 0)
+  if (push_heavy_retries < 0 || restarts < 0)
   {
-    return "push_heavy_retries must be >= 0";
+    return "push_heavy_retries and restarts must be >= 0";
   }
   if (!(push_fragile_clearance >= 0.0) || !(push_fragile_lookahead >= 0.0) || !(push_goal_clearance >= 0.0) ||
       !(back_off_fragile_clearance >= 0.0) || !(back_off_clearance >= 0.0))
@@ -159,6 +159,7 @@ PlannerConfig loadConfig(const ros::NodeHandle& pnh)
   get("push_redirect_distance", n.push_redirect_distance);
   get("push_block_distance", n.push_block_distance);
   get("push_heavy_retries", n.push_heavy_retries);
+  get("restarts", n.restarts);
   get("push_fragile_clearance", n.push_fragile_clearance);
   get("push_fragile_lookahead", n.push_fragile_lookahead);
   get("push_goal_clearance", n.push_goal_clearance);
@@ -462,9 +463,20 @@ void PlannerRos::goalCallback()
   }
   goal_ = target;
   has_goal_ = true;
+  goal_start_ = ros::Time::now();
+  forgetGoalMemory();
+  heavy_verdicts_.reset();
+  doubtful_.clear();
+  fragile_stops_.clear();
+  restarts_ = 0;
+  ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
+           goal_.header.frame_id.c_str());
+}
+
+void PlannerRos::forgetGoalMemory()
+{
   decision_ = Decision();
   decision_.mode = Mode::kReplanning;
-  goal_start_ = ros::Time::now();
   failing_since_ = ros::Time();
   path_.clear();
   pursuit_.reset();
@@ -483,15 +495,13 @@ void PlannerRos::goalCallback()
   line_ups_.reset();
   lined_up_.clear();
   jams_.reset();
-  heavy_verdicts_.reset();
   peek_.reset();
   peeked_.clear();
   look_.reset();
   looked_at_.clear();
+  grid_dirty_ = true;
   force_replan_ = true;
   last_failure_.clear();
-  ROS_INFO("planner: new goal (%.2f, %.2f) in %s", goal_.pose.position.x, goal_.pose.position.y,
-           goal_.header.frame_id.c_str());
 }
 
 void PlannerRos::preemptCallback()
@@ -1567,6 +1577,55 @@ bool PlannerRos::retryHeavy(const ros::Time& now, PlanStatus status)
   return true;
 }
 
+bool PlannerRos::startOver(const ros::Time& now, PlanStatus status)
+{
+  if (restarts_ >= config_.node.restarts)
+  {
+    return false;
+  }
+  std::set<uint32_t> keep;
+  bool doubt = false;
+  for (const uint32_t id : heavy_verdicts_.inForce())
+  {
+    if (doubtful_.count(id) != 0)
+    {
+      doubt = true;
+    }
+    else
+    {
+      keep.insert(id);
+    }
+  }
+  if (!doubt)
+  {
+    return false;  // every verdict stands: the objects stalled the drive without moving
+  }
+  ++restarts_;
+  const std::vector<uint32_t> withdrawn = heavy_verdicts_.startOver(keep);
+  std::string ids;
+  for (const uint32_t id : withdrawn)
+  {
+    heavy_.erase(id);
+    doubtful_.erase(id);
+    publishFeedback(now, id, swipebot_msgs::SemanticObject::STATE_MOVABLE,
+                    std::string(toString(status)) + ": starting over, the verdict in doubt");
+    ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+  }
+  forgetGoalMemory();
+  for (const auto& [id, directions] : fragile_stops_)
+  {
+    for (const Eigen::Vector2d& direction : directions)
+    {
+      jams_.avoid(id, direction);  // never pushed towards the fragile object again
+    }
+  }
+  last_failure_ = std::string(toString(status)) + ": starting over (" + std::to_string(restarts_) + " of " +
+                  std::to_string(config_.node.restarts) + "), the too-heavy verdict(s) in doubt withdrawn: object(s) " +
+                  ids + " (moved by a push of this goal, or never reached)";
+  ROS_WARN("planner: %s", last_failure_.c_str());
+  return true;
+}
+
 void PlannerRos::publishFeedback(const ros::Time& now, uint32_t id, uint8_t state, const std::string& reason)
 {
   swipebot_msgs::ObjectFeedback feedback;
@@ -1673,6 +1732,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
       {
         plan_failed = false;
         failing_since_ = ros::Time();
+      }
+      else if (plan_failed && blocked && startOver(now, last_status_))
+      {
+        plan_failed = false;
       }
       if (plan_failed)
       {
@@ -1807,12 +1870,14 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   char jam[192] = "";
   uint32_t too_heavy = decision_.report_too_heavy ? decision_.heavy_object : 0;
   Eigen::Vector2d heavy_direction = heading;  // the way it was found too heavy
+  bool unreached = false;                     // ... by never reaching its pre-push pose, not by a stall
   if (decision_.hazard)
   {
     // Stopped short of a fragile object: never that way again. Pushed that way already (no other face was left),
     // nothing pushes it clear of the fragile object from here: reported like a too-heavy one (lethal; withdrawn
     // like one when no path is left, and pushed another way).
     const uint32_t id = decision_.pushed_object;
+    fragile_stops_[id].push_back(heading);
     if (nearJammed(heading, jams_.jammed(id)))
     {
       too_heavy = id;
@@ -1877,6 +1942,7 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
     {
       too_heavy = id;
       heavy_direction = push_dirs_[id];
+      unreached = true;
     }
   }
   if (jam[0] != '\0')
@@ -1894,6 +1960,15 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
   {
     publishFeedback(now, too_heavy, swipebot_msgs::SemanticObject::STATE_TOO_HEAVY, decision_.reason);
     heavy_verdicts_.found(too_heavy, heavy_direction);
+    // In doubt (startOver): never pushed at all, or a stall of an object that moved under a push of this goal.
+    if (unreached || (!decision_.hazard && jams_.movedBefore(too_heavy)))
+    {
+      doubtful_.insert(too_heavy);
+    }
+    else
+    {
+      doubtful_.erase(too_heavy);
+    }
     if (stalled)
     {
       heavy_[stalled->id] = fromMsg(*stalled);

@@ -653,6 +653,22 @@ int HeavyVerdicts::count(uint32_t id) const
   return it == directions_.end() ? 0 : static_cast<int>(it->second.size());
 }
 
+std::vector<uint32_t> HeavyVerdicts::startOver(const std::set<uint32_t>& keep)
+{
+  std::vector<uint32_t> withdrawn, kept;
+  for (const uint32_t id : lethal_)
+  {
+    (keep.count(id) != 0 ? kept : withdrawn).push_back(id);
+  }
+  withdrawn_.insert(withdrawn.begin(), withdrawn.end());
+  for (auto it = directions_.begin(); it != directions_.end();)
+  {
+    it = keep.count(it->first) != 0 ? std::next(it) : directions_.erase(it);  // retries afresh
+  }
+  lethal_ = kept;
+  return withdrawn;
+}
+
 LineUps::LineUps(int max_back_offs, double moved_distance)
   : max_back_offs_(max_back_offs), moved_distance_(moved_distance)
 {

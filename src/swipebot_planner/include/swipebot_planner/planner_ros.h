@@ -66,6 +66,8 @@ struct NodeParams
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
+  int restarts = 2;                       // times per goal the planner starts over when no path is left and a
+                                          //   too-heavy verdict is in doubt (startOver); 0 = abort at once
   double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
   double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
@@ -283,6 +285,19 @@ private:
    *  (HeavyVerdicts::retry), tell the costmap the object is movable again and push it another way next. False
    *  when no verdict can be withdrawn. */
   bool retryHeavy(const ros::Time& now, PlanStatus status);
+  /**
+   * The last recovery, after retryHeavy and the look (move_base's aggressive reset, for what the planner learned):
+   * no path is left (status), and a too-heavy verdict in force is in doubt -- its object moved under a push of this
+   * goal (so it is light: something held it), or the robot never reached its pre-push pose (nothing pushed it at
+   * all). Then, restarts times per goal, the goal starts over from where the robot is: the doubtful verdicts are
+   * withdrawn (the costmap hears STATE_MOVABLE) and this goal's jams, ways in given up, objects set aside or released
+   * and obstacles looked at are forgotten. Verdicts of objects that stalled the drive without ever moving stay, and so
+   * do the fragile stops (the directions a push was stopped short of a fragile object are never pushed again).
+   * False when no verdict is in doubt or the restarts ran out.
+   */
+  bool startOver(const ros::Time& now, PlanStatus status);
+  /** Forget what this goal taught the planner (the pushes, jams, looks, recoveries; not the too-heavy verdicts). */
+  void forgetGoalMemory();
   void publishFeedback(const ros::Time& now, uint32_t id, uint8_t state, const std::string& reason);
   void finish(bool success, const std::string& text);
   void stopRobot();
@@ -359,6 +374,9 @@ private:
   std::vector<swipebot_msgs::SemanticObject> objects_;
   std::map<uint32_t, MovableObject> heavy_;  // found too heavy by us, blocked until the costmap agrees
   HeavyVerdicts heavy_verdicts_;             // this goal's too-heavy verdicts, withdrawn when they leave no path
+  std::set<uint32_t> doubtful_;              // ... those in doubt: the object moved, or was never reached (startOver)
+  std::map<uint32_t, std::vector<Eigen::Vector2d>> fragile_stops_;  // push directions stopped short of a fragile object
+  int restarts_ = 0;                                                // times this goal started over
   SearchGrid grid_;
   bool grid_dirty_ = false;
   bool have_grid_ = false;

@@ -285,6 +285,17 @@ public:
   bool withdrawn(uint32_t id) const;
   /** Times id was found too heavy this goal. */
   int count(uint32_t id) const;
+  /** The verdicts in force (found, not withdrawn since), in the order found. */
+  const std::vector<uint32_t>& inForce() const
+  {
+    return lethal_;
+  }
+  /**
+   * The planner starts the goal over: every verdict in force but those in keep is withdrawn (withdrawn() true), and
+   * every object but those has its count and retries afresh; the kept ones stay in force with their count and stall
+   * directions. Returns the withdrawn ids, in the order found.
+   */
+  std::vector<uint32_t> startOver(const std::set<uint32_t>& keep);
 
 private:
   int max_retries_;

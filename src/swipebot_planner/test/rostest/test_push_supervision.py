@@ -31,7 +31,9 @@ phantom is gone from the costmap, and the push looked at again, push_outcome_rec
 it slides into what stops it, 1 m on), or "tight" (the box stands in the mouth of a passage 0.6 m wide, a wall
 block right ahead of it and 0.2 m of floor below it: pushed along the plan it meets the block at once, and a push down
 opens the passage only with no room to spare -- 0.2 m, where the look-ahead's 0.25 m steps find no room and its 0.1 m
-growth no way: the second look, push_outcome_tight_step, lines the robot up above the box), or "towards_wall" (the
+growth no way: the second look, push_outcome_tight_step, lines the robot up above the box), or "moved_then_held"
+(the wall_to_wall box slides 0.3 m under the first push, then is held: found too heavy after it moved, the verdict is
+in doubt, and once no path is left the goal starts over once), or "towards_wall" (the
 tight passage and blocks with 0.35 m of floor below the box and the robot starting below its level: the plan crosses
 the box up to the right, into the passage, and the one push that opens a way, 0.25 m down towards the wall, is onto
 the face 107 degrees from that crossing -- looked at since push_outcome_other_faces_max_angle, 120 degrees; with
@@ -58,6 +60,7 @@ W, H = 120, 60  # 6 m x 3 m
 BOXES = {
     "detour": (2.5, 0.2, 3.0, 1.9),
     "wall_to_wall": (2.5, 0.2, 3.0, 2.8),
+    "moved_then_held": (2.5, 0.2, 3.0, 2.8),
     "goal_in_box": (2.5, 0.2, 3.0, 2.8),
     "unseen": (2.5, 0.2, 3.0, 1.9),
     "on_sight": (2.5, 0.2, 3.0, 1.9),
@@ -79,7 +82,8 @@ WALLS = {
     "tight": [(2.6, 0.2, 3.2, 1.05), (2.6, 1.65, 3.2, 2.8), (2.0, 1.85, 2.6, 2.8)],
 }
 WALLS["towards_wall"] = WALLS["tight"]  # the same passage and blocks, the box higher above the wall
-SLIDES = {"recheck": 1.0}  # m the box slides ahead of the robot before it stops (x, along the corridor)
+SLIDES = {"recheck": 1.0, "moved_then_held": 0.3}  # m the box slides ahead of the robot before it stops (x, along
+# the corridor); moved_then_held: then held for good, as by something unseen beyond it
 PHANTOM_UNTIL = 0.1  # m slid
 SECOND_BOX = {"two_lanes": ((2.6, 1.6, 3.0, 2.8), 20.0)}
 # s: box 7's push cost where it is not 1 s (tight: dear enough that the plan goes over it and crosses only its corner)
@@ -367,9 +371,9 @@ class TestPushSupervision(unittest.TestCase):
         self.assertIsNotNone(touched, "the box was not reached within %.0f s: modes %s" % (seconds, modes))
         return touched, "robot touched the box at (%.2f, %.2f), modes %s" % (touched + (modes,))
 
-    def send_goal(self):
+    def send_goal(self, timeout=90.0):
         self.start_goal()
-        finished = self.client.wait_for_result(rospy.Duration(90.0))
+        finished = self.client.wait_for_result(rospy.Duration(timeout))
         with self.lock:
             feedback, modes, max_y = list(self.feedback), list(self.modes), self.max_y
             where = "robot at (%.2f, %.2f, %.2f), modes %s, feedback %s" % (self.x, self.y, self.yaw, modes, feedback)
@@ -509,12 +513,40 @@ class TestPushSupervision(unittest.TestCase):
         self.assertIn(failure, self.client.get_goal_status_text())
         states = [(f.object_id, f.state) for f in feedback]
         heavy, movable = SemanticObject.STATE_TOO_HEAVY, SemanticObject.STATE_MOVABLE
+        # Exactly these: a box that stalled the drive without moving is not in doubt, the goal never starts over.
         self.assertEqual(states, [(7, heavy), (7, movable), (7, heavy)], feedback)
         self.assertIn(failure + " with it lethal", feedback[1].reason)
         if self.scenario == "wall_to_wall":
             self.assertEqual(modes.count("pushing"), 2, "pushed once, then once more after the withdrawal: %s" % modes)
         else:  # the goal in the box: the pushes after the withdrawal come at it from other faces, jams first
             self.assertGreaterEqual(modes.count("pushing"), 2, "not pushed again after the withdrawal: %s" % modes)
+        rospy.sleep(0.5)
+        with self.lock:
+            self.assertEqual((self.cmd.linear.x, self.cmd.angular.z), (0.0, 0.0), "the robot is not stopped")
+
+    def test_a_verdict_in_doubt_starts_the_goal_over_once(self):
+        # moved_then_held: the wall_to_wall box slides 0.3 m under the first push, then something unseen holds it.
+        # Found too heavy after it moved, its verdict is in doubt: once the retry is spent and no path is left, the
+        # goal starts over (STATE_MOVABLE, "starting over") and the box is pushed again. Held still, it never moves
+        # again, so its next verdicts stand and the goal aborts "no path" with the robot stopped -- one start over of
+        # the two allowed.
+        if self.scenario != "moved_then_held":
+            self.skipTest("scenario " + self.scenario)
+        feedback, modes, _ = self.send_goal(timeout=200.0)
+        where = "modes %s, feedback %s" % (modes, [(f.object_id, f.state, f.reason) for f in feedback])
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED, where)
+        self.assertIn("no path", self.client.get_goal_status_text())
+        with self.lock:
+            slid = self.slid
+        self.assertGreaterEqual(slid, 0.29, "the box did not slide first: " + where)
+        movable, heavy = SemanticObject.STATE_MOVABLE, SemanticObject.STATE_TOO_HEAVY
+        restarts = [i for i, f in enumerate(feedback) if f.state == movable and "starting over" in f.reason]
+        self.assertEqual(len(restarts), 1, "not started over exactly once: " + where)
+        before = [(f.object_id, f.state) for f in feedback[: restarts[0]]]
+        after = [(f.object_id, f.state) for f in feedback[restarts[0] + 1 :]]
+        self.assertIn((7, heavy), before, where)
+        self.assertIn((7, heavy), after, "not pushed and found too heavy again after the start over: " + where)
+        self.assertEqual(after[-1], (7, heavy), where)
         rospy.sleep(0.5)
         with self.lock:
             self.assertEqual((self.cmd.linear.x, self.cmd.angular.z), (0.0, 0.0), "the robot is not stopped")

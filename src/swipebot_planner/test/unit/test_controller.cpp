@@ -876,6 +876,38 @@ TEST(HeavyVerdicts, AVerdictThatLeavesNoPathIsWithdrawnLatestFirstUntilItsRetrie
   EXPECT_EQ(never.retry(&stalls), 0u);
 }
 
+TEST(HeavyVerdicts, StartingOverWithdrawsAllButTheKeptVerdictsAndGivesTheirObjectsTheirRetriesAfresh)
+{
+  HeavyVerdicts verdicts(1);
+  const Eigen::Vector2d east(1.0, 0.0), north(0.0, 1.0);
+  std::vector<Eigen::Vector2d> stalls;
+  verdicts.found(3, east);   // a barrel that stalled the drive unmoved: kept
+  verdicts.found(7, north);  // a box that moved first: in doubt
+  verdicts.found(9, east);
+  ASSERT_EQ(verdicts.retry(&stalls), 9u);  // 9's retry used, then found again
+  verdicts.found(9, north);
+  EXPECT_EQ(verdicts.count(9), 2);
+  const std::vector<uint32_t> withdrawn = verdicts.startOver({ 3 });
+  EXPECT_EQ(withdrawn, (std::vector<uint32_t>{ 7, 9 })) << "in the order found";
+  EXPECT_TRUE(verdicts.withdrawn(7));
+  EXPECT_TRUE(verdicts.withdrawn(9));
+  EXPECT_FALSE(verdicts.withdrawn(3));
+  EXPECT_EQ(verdicts.inForce(), (std::vector<uint32_t>{ 3 }));
+  EXPECT_EQ(verdicts.count(3), 1) << "a kept verdict keeps its count";
+  EXPECT_EQ(verdicts.count(9), 0) << "a withdrawn one starts afresh";
+  // Found too heavy again after the start over: 9 has its retry again, and goes first (found last).
+  verdicts.found(9, east);
+  EXPECT_FALSE(verdicts.withdrawn(9));
+  ASSERT_EQ(verdicts.retry(&stalls), 9u);
+  ASSERT_EQ(stalls.size(), 1u) << "only the stall since the start over is avoided";
+  EXPECT_NEAR(stalls[0].x(), 1.0, 1e-12);
+  // Keeping everything withdraws nothing.
+  HeavyVerdicts all(1);
+  all.found(4, east);
+  EXPECT_TRUE(all.startOver({ 4 }).empty());
+  EXPECT_EQ(all.inForce(), (std::vector<uint32_t>{ 4 }));
+}
+
 TEST(PushSupervisor, AStalledPushThatNeverPressedSaysSo)
 {
   // Pushing mode, but the robot stands still (stopped for an obstacle ahead, turning in place) at low current for
