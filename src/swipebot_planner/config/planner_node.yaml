@@ -55,14 +55,15 @@ push_heavy_retries: 1           # a stall proves an object too heavy only the wa
                                 #   path left with it lethal (or lies in an obstacle: its lethal zone beside the goal),
                                 #   the verdict is withdrawn (the costmap hears STATE_MOVABLE) and it is pushed again
                                 #   another way, this many times per object and goal (0 = never)
-restarts: 2                     # the last recovery before a goal aborts for want of a path (after those retries and
+restarts: 0                     # the last recovery before a goal aborts for want of a path (after those retries and
                                 #   the look; move_base's aggressive reset, for what the planner learned): when a
                                 #   too-heavy verdict in force is in doubt -- its object moved under a push of this
                                 #   goal (light: something held it), or its pre-push pose was never reached -- those
                                 #   verdicts are withdrawn and the goal starts over from where the robot is, this
                                 #   goal's jams, ways in given up, objects set aside and looks forgotten; verdicts on
                                 #   objects that stalled the drive unmoved stay, as do the fragile stops. This many
-                                #   times per goal (0 = abort at once)
+                                #   times per goal. 0 = off, the default: at 2 (session 41, corridors 50-99) it fired in
+                                #   5 runs and none of them reached the goal (the objects were jammed where they were)
 push_fragile_clearance: 0.15    # m: a pushed object is never driven nearer than this to a fragile object's footprint,
                                 #   nor to another object's that stands nearer than this to a fragile one:
 push_fragile_lookahead: 0.2     #   m: while pushing, the object's footprint moved this far on in the robot's heading is

@@ -66,8 +66,8 @@ struct NodeParams
   double push_redirect_distance = 1.0;    // m pushed along one direction, plan still through it: push another way
   double push_block_distance = 0.15;      // m: an obstacle this close ahead of an object that stalled unmoved blocks it
   int push_heavy_retries = 1;             // times per object a verdict that blocks the goal is withdrawn
-  int restarts = 2;                       // times per goal the planner starts over when no path is left and a
-                                          //   too-heavy verdict is in doubt (startOver); 0 = abort at once
+  int restarts = 0;                       // times per goal the planner starts over when no path is left and a
+                                          //   too-heavy verdict is in doubt (startOver); 0 = off (no measured gain)
   double push_fragile_clearance = 0.15;   // m a pushed object is kept from fragile objects' footprints ...
   double push_fragile_lookahead = 0.2;    // m ... checked this far ahead along the push (0 = off)
   double push_goal_clearance = 0.3;       // m: a push bringing the object this near the goal is redirected (0 = off)
