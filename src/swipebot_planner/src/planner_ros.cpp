@@ -1728,8 +1728,10 @@ void PlannerRos::controlCallback(const ros::TimerEvent&)
         plan_failed = false;
         failing_since_ = ros::Time();
       }
-      else if (plan_failed && last_status_ == PlanStatus::kNoPath && startLook(robot))
+      else if (plan_failed && blocked && startLook(robot))
       {
+        // Also for a goal in an obstacle: one the LIDAR alone has marked (an object beyond where the camera
+        // classifies it, standing on the goal) is lethal; looked at, a box there is one to push off the goal.
         plan_failed = false;
         failing_since_ = ros::Time();
       }

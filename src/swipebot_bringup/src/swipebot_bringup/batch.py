@@ -27,7 +27,7 @@ from swipebot_bringup.options import BringupOptions, add_param_argument, parse_p
 
 SUITES = {
     "paper": ["paper_1", "paper_2"],
-    "shipped": ["paper_1", "paper_2", "heavy_box", "vase_block", "vase_behind_box", "impassable"],
+    "shipped": ["paper_1", "paper_2", "heavy_box", "vase_block", "vase_behind_box", "impassable", "box_on_goal"],
 }
 EXPECTED_FAILURES = {  # scenario: why its correct outcome is a clear failure
     "impassable": "has no way through",

@@ -269,9 +269,9 @@ private:
                 double* length);
   /** The look past peek_'s object is over (how says why, for the log): it is pushed as decided from now on. */
   void endPeek(const char* how);
-  /** No path, the turn in place spent: drive to look at the obstacle that closes the way (look_recovery): the first
-   *  lethal cell of the relaxed way to the goal (relaxedGrid, obstacleView), none looked at this goal. True (path_
-   *  leads to where to look from) when a look starts. */
+  /** No path (the turn in place spent) or a goal in an obstacle: drive to look at the obstacle that closes the way
+   *  or stands on the goal (look_recovery): the first lethal cell of the relaxed way to the goal (relaxedGrid,
+   *  obstacleView), none looked at this goal. True (path_ leads to where to look from) when a look starts. */
   bool startLook(const Eigen::Vector2d& robot);
   /** At a failed replan during a look: path_ to where to look from again and true; false when the look ended
    *  (look_recovery_timeout, no way there any more). */

@@ -24,7 +24,10 @@ again, push_outcome_on_sight, finds the way above the box open: it is gone round
 heavy), or "look" (the wall_to_wall box, 1.5 m ahead of the robot, is only lethal cells in the costmap -- no object --
 until the robot sees it from within LOOK_RANGE, facing it: the camera's view of a box the LIDAR alone had marked;
 everything past its front face is unknown, the goal there. With no path, the look recovery drives the robot nearer
-to look at it; classified, it is approached and pushed), or "recheck" (the detour's box, a light one that slides
+to look at it; classified, it is approached and pushed), or "look_goal" (look's box, wall to wall and hidden, the
+goal in its middle, everything seen: a goal in an obstacle the LIDAR alone has marked, as a box beyond where the
+camera classifies it; the look recovery drives the robot nearer to look at it; classified, it is approached to be
+pushed off the goal), or "recheck" (the detour's box, a light one that slides
 ahead of the robot, with a phantom -- lethal cells nothing stands in -- filling the detour above it and the corridor
 on: no push of the box opens a way and there is no way round, so it is pushed as planned; once it has slid 0.1 m the
 phantom is gone from the costmap, and the push looked at again, push_outcome_recheck, goes round the box long before
@@ -65,6 +68,7 @@ BOXES = {
     "unseen": (2.5, 0.2, 3.0, 1.9),
     "on_sight": (2.5, 0.2, 3.0, 1.9),
     "look": (2.5, 0.2, 3.0, 2.8),
+    "look_goal": (2.5, 0.2, 3.0, 2.8),
     "two_lanes": (2.6, 0.2, 3.0, 1.4),
     "doorway": (2.5, 1.25, 3.0, 1.75),
     "recheck": (2.5, 0.2, 3.0, 1.9),
@@ -94,6 +98,7 @@ UNSEEN_FROM = {"unseen": 3.0, "on_sight": 3.0, "look": 3.0}
 BOX = BOXES["detour"]  # x0, y0, x1, y1 (m)
 GOALS = {
     "goal_in_box": (2.9, 1.0),
+    "look_goal": (2.75, 1.0),
     "two_lanes": (5.2, 1.0),
     "doorway": (5.4, 0.6),
     "recheck": (5.4, 1.0),  # where the box, pushed as far as it can go (to the end wall), would stand
@@ -173,7 +178,7 @@ class TestPushSupervision(unittest.TestCase):
         cls.max_y = 0.0
         cls.path = []  # the robot's positions, every 0.1 m
         cls.revealed = False  # on_sight: everything in view once the robot pushes
-        cls.hidden = cls.scenario == "look"  # the box not classified yet: lethal cells, no object
+        cls.hidden = cls.scenario in ("look", "look_goal")  # the box not classified yet: lethal cells, no object
         cls.nearest = math.inf  # the robot's nearest approach to the box while it was hidden
         cls.slid = 0.0  # recheck: m the box has slid ahead of the robot
         cls.grid = cls.make_grid()
@@ -483,7 +488,7 @@ class TestPushSupervision(unittest.TestCase):
         self.assertGreater(max_y, BOX[3] + ROBOT_RADIUS - 0.05, "the robot never took the way above the box")
 
     def test_an_obstacle_that_closes_the_way_is_driven_to_and_looked_at(self):
-        if self.scenario != "look":
+        if self.scenario not in ("look", "look_goal"):
             self.skipTest("scenario " + self.scenario)
         self.start_goal()
         self.wait_until(lambda: 7 in self.targets, 60.0)
@@ -497,7 +502,8 @@ class TestPushSupervision(unittest.TestCase):
                 self.client.get_goal_status_text(),
             )
             hidden, targets = self.hidden, list(self.targets)
-        # Without the look recovery the robot turns in place where it starts, 1.5 m off, and the goal aborts "no path".
+        # Without the look recovery the robot turns in place where it starts, 1.5 m off, and the goal aborts "no path"
+        # (look_goal: "goal in an obstacle", within failure_patience of the goal, the robot never moved).
         self.assertFalse(hidden, "never near enough, facing it, to classify the box: " + where)
         self.assertIn(7, targets, "the box, classified, was not approached to be pushed: " + where)
 
