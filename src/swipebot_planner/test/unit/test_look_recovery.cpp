@@ -86,6 +86,28 @@ TEST(LookRecovery, ARobotNearerThanTheViewDistanceLooksFromWhereItStands)
   EXPECT_EQ(view.from, robot);
 }
 
+TEST(LookRecovery, AGoalInAnObstacleIsLookedAtFromAMetreShortOfItsNearFace)
+{
+  // A box on the goal beyond where the camera classifies it: lethal cells only (no tracked object), the goal in them.
+  PlanningWorld world;
+  world.costs = corridor(6.0);
+  markLethal(&world.costs, box(0, 3.0, 0.8, 3.5, 1.7, 0.0), 0.25);
+  const Eigen::Vector2d goal(3.15, 1.25);  // nearer the near face: the cheapest crossing is from this side
+  const LookRecoveryParams params;
+  Path path;
+  ASSERT_EQ(plan(buildSearchGrid(world.costs, {}, {}, world.params), kRobot, goal, &path), PlanStatus::kGoalOccupied)
+      << "the planner's own grid has the goal in an obstacle";
+  const SearchGrid relaxed = relaxedGrid(world, {}, params);
+  ASSERT_EQ(plan(relaxed, kRobot, goal, &path), PlanStatus::kSuccess) << "the relaxed search reaches the goal";
+  ObstacleView view;
+  ASSERT_TRUE(obstacleView(world, relaxed, path, params, &view));
+  EXPECT_GE(view.look.x(), 3.0);
+  EXPECT_LE(view.look.x(), 3.05) << "the block's near face, where the way first meets it";
+  EXPECT_NEAR((view.from - view.look).norm(), params.view_distance, 0.05) << "a metre short of it";
+  // Looked at, the goal's cell lies within looked_radius of it: lethal again, the next relaxed search ends there.
+  EXPECT_EQ(plan(relaxedGrid(world, { view.look }, params), kRobot, goal, &path), PlanStatus::kGoalOccupied);
+}
+
 TEST(LookRecovery, AnObstacleLookedAtStaysClosed)
 {
   const PlanningWorld world = closedCorridor();
