@@ -233,10 +233,11 @@ rotate_recovery_angle: 6.2832   # rad (one turn); a robot held from turning stop
 rotate_recovery_distance: 0.5   # m
 # Look recovery: no path, the turn in place spent (and no too-heavy verdict left to withdraw), the robot drives to
 # look at the obstacle that closes the way -- or, the goal in an obstacle, at the one standing on it (session 42: a
-# box on the goal beyond the camera's view is LIDAR cells, lethal; looked at, it is pushed off the goal): the first lethal cell of the cheapest way to the goal with the costmap's
-# lethal and inscribed cells crossable at a price (tracked fragile and too-heavy objects stay blocked). An object the
-# camera saw only a sliver of behind an unmovable one is lethal to the planner until it is classified (random:174: a
-# trolley behind two oil barrels closed the only way). Looked at, an obstacle stays lethal in the next such search.
+# box on the goal beyond the camera's view is LIDAR cells, lethal; looked at, it is pushed off the goal): the first
+# lethal cell of the cheapest way to the goal with the costmap's lethal and inscribed cells crossable at a price
+# (tracked fragile and too-heavy objects stay blocked). An object the camera saw only a sliver of behind an unmovable
+# one is lethal to the planner until it is classified (random:174: a trolley behind two oil barrels closed the only
+# way). Looked at, an obstacle stays lethal in the next such search.
 look_recovery: true
 look_recovery_crossing_factor: 10.0  # a crossed cell's step factor, x the max non-lethal cost's
 look_recovery_view_distance: 1.0     # m: looked at from the point of that way this far short of the obstacle
