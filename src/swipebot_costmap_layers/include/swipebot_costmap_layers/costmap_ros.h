@@ -82,6 +82,9 @@ private:
   bool lookup(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d& out);
   void loadPlugins(const ros::NodeHandle& pnh);
   void publish(const ros::Time& stamp);
+  /// Logs each of before (the objects ahead of a cloud's tracker update) no longer tracked after it: forgotten (its
+  /// cells proven free), replaced by a confirmed object of another class, or merged into an older track.
+  void logForgotten(const std::vector<TrackedObject>& before) const;
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;

@@ -19,7 +19,9 @@ struct TrackerParams
 {
   double match_distance{ 0.5 };      ///< m, max centroid distance for a cluster to keep an object's id
                                      ///< (a cluster overlapping an object's camera hull keeps it at any distance)
-  double clear_fraction{ 0.5 };      ///< unseen object forgotten when this fraction of its cells is proven free
+  double clear_fraction{ 0.5 };      ///< unseen object forgotten when this fraction of its cells is proven free ...
+  double trim_min_area{ 0.01 };      ///< ... unless its cells not proven free still cover this much (m^2): then it
+                                     ///< shrinks to them (0 = forgotten whatever is left)
   double lidar_attach{ 0.04 };       ///< m: a LIDAR segment with lidar_attach_hits hits this close to an
   int lidar_attach_hits{ 3 };        ///<    object's camera hull is a surface of that object
   double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint,
@@ -99,6 +101,12 @@ private:
   bool lidarTransparent(const TrackedObject& obj) const;
   /// Its class's max_size_m (0 = no limit).
   double maxSize(const TrackedObject& obj) const;
+  /// An unseen object with clear_fraction of its cells proven free, whose cells not proven free still cover
+  /// trim_min_area: its camera hull (and footprint) becomes their hull, and true. The camera sees a far object's hull
+  /// stretched along its rays by depth noise (random:162, session 43: 0.30 x 0.37 m round a glass vase 0.16 m across,
+  /// 2.6 m away); seen from elsewhere, the floor round the object and rays past it prove the stretch free, and weighed
+  /// whole the hull was forgotten while the vase stood there. False (forget it) when less is left.
+  bool trimToUnproven(TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
   /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
   /// other's camera hull, or one a piece of the other (isPieceOf), become the older one.
   void mergeInterpenetrating(std::vector<TrackedObject>& objects) const;

@@ -18,6 +18,10 @@ void TrackerParams::validate() const
   {
     throw std::invalid_argument("tracker parameter clear_fraction must be in (0, 1]");
   }
+  if (!(trim_min_area >= 0.0))
+  {
+    throw std::invalid_argument("tracker parameter trim_min_area must be >= 0");
+  }
   if (!(lidar_attach >= 0.0 && lidar_growth >= 0.0 && lidar_segment_gap > 0.0))
   {
     throw std::invalid_argument("tracker parameters lidar_attach, lidar_growth must be >= 0, lidar_segment_gap > 0");
@@ -105,6 +109,35 @@ void keepRemembered(std::vector<Point2>& view, std::vector<Point2> remembered, d
       view.push_back(r);
     }
   }
+}
+
+bool ObjectTracker::trimToUnproven(TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const
+{
+  const bool lidar = !lidarTransparent(obj);
+  const double h = 0.5 * grid.resolution();
+  std::vector<Point2> corners;
+  std::size_t cells = 0;
+  rasterizePolygon(
+      grid, obj.footprint, 0.0,
+      [&](int i, int j)
+      {
+        if (world.provenFree(grid.index(i, j), lidar))
+        {
+          return;
+        }
+        ++cells;
+        double x, y;
+        grid.mapToWorld(i, j, x, y);
+        corners.insert(corners.end(), { { x - h, y - h }, { x + h, y - h }, { x + h, y + h }, { x - h, y + h } });
+      });
+  if (static_cast<double>(cells) * grid.resolution() * grid.resolution() < params_.trim_min_area)
+  {
+    return false;
+  }
+  obj.observed = convexHull(std::move(corners));
+  obj.footprint = obj.observed;
+  refresh(obj);
+  return true;
 }
 
 double ObjectTracker::freeFraction(const TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const
@@ -431,7 +464,8 @@ void ObjectTracker::update(const std::vector<Cluster>& clusters, double stamp_s,
     {
       continue;
     }
-    if (freeFraction(objects[o], grid, world) >= params_.clear_fraction)
+    if (freeFraction(objects[o], grid, world) >= params_.clear_fraction &&
+        !(params_.trim_min_area > 0.0 && trimToUnproven(objects[o], grid, world)))
     {
       remove[o] = true;
       continue;

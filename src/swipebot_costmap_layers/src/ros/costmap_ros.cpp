@@ -1,5 +1,6 @@
 #include "swipebot_costmap_layers/costmap_ros.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -76,6 +77,7 @@ CostmapParams loadCostmapParams(const ParamReader& p)
   TrackerParams& t = c.tracker;
   t.match_distance = p.param("tracker/match_distance", t.match_distance);
   t.clear_fraction = p.param("tracker/clear_fraction", t.clear_fraction);
+  t.trim_min_area = p.param("tracker/trim_min_area", t.trim_min_area);
   t.lidar_attach = p.param("tracker/lidar_attach", t.lidar_attach);
   t.lidar_attach_hits = p.param("tracker/lidar_attach_hits", t.lidar_attach_hits);
   t.lidar_growth = p.param("tracker/lidar_growth", t.lidar_growth);
@@ -410,6 +412,21 @@ bool CostmapRos::lookup(const std::string& frame, const ros::Time& stamp, Eigen:
   }
 }
 
+void CostmapRos::logForgotten(const std::vector<TrackedObject>& before) const
+{
+  const std::vector<TrackedObject>& after = costmap_->objects();
+  for (const TrackedObject& o : before)
+  {
+    if (std::none_of(after.begin(), after.end(), [&](const TrackedObject& a) { return a.id == o.id; }))
+    {
+      ROS_INFO(
+          "costmap: object %u (%s) at (%.2f, %.2f) no longer tracked (out of view, its cells proven free; or "
+          "relabelled, or merged into another track)",
+          o.id, o.class_name.c_str(), o.centroid.x, o.centroid.y);
+    }
+  }
+}
+
 void CostmapRos::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg)
 {
   const ros::WallTime start = ros::WallTime::now();
@@ -427,6 +444,7 @@ void CostmapRos::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg)
   }
   const ros::WallTime got_tf = ros::WallTime::now();
   CloudStats stats;
+  const std::vector<TrackedObject> before = costmap_->objects();
   try
   {
     costmap_->addCloud(view, to_map.cast<float>(), msg->header.stamp.toSec(), &stats);
@@ -436,6 +454,7 @@ void CostmapRos::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg)
     ROS_WARN_THROTTLE(5.0, "costmap: cloud dropped: %s", e.what());
     return;
   }
+  logForgotten(before);
   if (stats.unknown_label > 0)
   {
     ROS_WARN_THROTTLE(10.0, "costmap: %zu of %zu points have a label not in semantic_classes.yaml (ignored)",

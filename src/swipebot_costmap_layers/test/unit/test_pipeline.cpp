@@ -445,6 +445,84 @@ struct TrackerOnly
 };
 }  // namespace
 
+TEST(Tracker, AnUnseenVaseWithAStretchedHullShrinksToWhatIsNotProvenFree)
+{
+  // random:162 (session 43): seen from the start, 2.6 m away, a glass vase 0.16 m across (centre (2.61, 0.64)) had
+  // this camera hull, 0.30 x 0.37 m, stretched along the camera's rays by depth noise (the costmap's objects topic at
+  // 51.2 s). Out of view later, the floor round the vase and the rays past it were proven free, the vase's own cells
+  // not: weighed whole, the hull was more than half free and the vase was forgotten for 26 s while it stood there.
+  const Point2 vase{ 2.61, 0.64 };
+  const double radius = 0.08;
+  Cluster seen;
+  seen.class_id = 4;  // glass_vase
+  seen.hull = convexHull({ { 2.53, 0.60 },
+                           { 2.54, 0.58 },
+                           { 2.56, 0.56 },
+                           { 2.69, 0.45 },
+                           { 2.72, 0.46 },
+                           { 2.76, 0.51 },
+                           { 2.83, 0.64 },
+                           { 2.83, 0.72 },
+                           { 2.80, 0.80 },
+                           { 2.74, 0.82 },
+                           { 2.54, 0.71 },
+                           { 2.53, 0.68 } });
+  seen.centroid = polygonCentroid(seen.hull);
+  seen.area_m2 = polygonArea(seen.hull);
+  seen.num_voxels = 20;
+  auto floorRoundTheVase = [&](TrackerOnly& t)  // every cell whose centre lies off the vase proven free
+  {
+    const CostmapGrid& g = t.lc.master();
+    WorldModel& w = t.lc.world();
+    for (int j = 0; j < g.sizeY(); ++j)
+    {
+      for (int i = 0; i < g.sizeX(); ++i)
+      {
+        double x, y;
+        g.mapToWorld(i, j, x, y);
+        if (std::hypot(x - vase.x, y - vase.y) > radius + 0.02)
+        {
+          w.free_epoch[g.index(i, j)] = w.epoch;
+        }
+      }
+    }
+  };
+  for (const double trim_min_area : { 0.0, 0.01 })
+  {
+    TrackerParams params = firstSight();
+    params.trim_min_area = trim_min_area;
+    TrackerOnly t(params);
+    t.update({ seen });
+    ASSERT_EQ(t.objects().size(), 1u);
+    const double seen_area = t.objects()[0].area_m2;
+    floorRoundTheVase(t);
+    t.update({});  // out of the camera's view
+    if (trim_min_area == 0.0)
+    {
+      EXPECT_TRUE(t.objects().empty()) << "control: weighed whole, the stretched hull is more than half proven free";
+      continue;
+    }
+    ASSERT_EQ(t.objects().size(), 1u) << "the vase is still there";
+    const TrackedObject& o = t.objects()[0];
+    EXPECT_EQ(o.class_id, 4u);
+    EXPECT_EQ(o.state, kStateFragile);
+    EXPECT_LT(o.area_m2, 0.6 * seen_area) << "the part proven free is trimmed off";
+    for (int k = 0; k < 16; ++k)
+    {
+      const double a = 2.0 * M_PI * k / 16;
+      EXPECT_LT(distanceToPolygon(o.footprint, vase.x + radius * std::cos(a), vase.y + radius * std::sin(a)), 0.03)
+          << "the vase stays inside its footprint (angle " << a << ")";
+    }
+    floorRoundTheVase(t);
+    t.update({});
+    EXPECT_EQ(t.objects().size(), 1u) << "kept while only the floor round it is seen";
+    // Taken away: its cells proven free too, and it is forgotten.
+    std::fill(t.lc.world().free_epoch.begin(), t.lc.world().free_epoch.end(), t.lc.world().epoch);
+    t.update({});
+    EXPECT_TRUE(t.objects().empty()) << "gone once its own cells are proven free";
+  }
+}
+
 TEST(Tracker, AClusterBecomesAnObjectOnlyOnceSeenConfirmFramesTimes)
 {
   // The shipped default: three frames, each within confirm_window (1 s) of the one before.
