@@ -101,11 +101,14 @@ private:
   bool lidarTransparent(const TrackedObject& obj) const;
   /// Its class's max_size_m (0 = no limit).
   double maxSize(const TrackedObject& obj) const;
-  /// An unseen object with clear_fraction of its cells proven free, whose cells not proven free still cover
-  /// trim_min_area: its camera hull (and footprint) becomes their hull, and true. The camera sees a far object's hull
-  /// stretched along its rays by depth noise (random:162, session 43: 0.30 x 0.37 m round a glass vase 0.16 m across,
-  /// 2.6 m away); seen from elsewhere, the floor round the object and rays past it prove the stretch free, and weighed
-  /// whole the hull was forgotten while the vase stood there. False (forget it) when less is left.
+  /// An unseen object with clear_fraction of its cells proven free, whose camera hull's cells not proven free still
+  /// cover trim_min_area: its camera hull (and footprint) becomes their hull, and true. The camera sees a far object's
+  /// hull stretched along its rays by depth noise (random:162, session 43: 0.30 x 0.37 m round a glass vase 0.16 m
+  /// across, 2.6 m away); seen from elsewhere, the floor round the object and rays past it prove the stretch free, and
+  /// weighed whole the hull was forgotten while the vase stood there. False (forget it) when less is left. Only the
+  /// camera hull is trimmed: the footprint's LIDAR growth (a wall beside the object) is never proven free, and taken
+  /// into the camera hull it grew again by lidar_growth every scan (random:66, session 44: a vase's footprint crept
+  /// 2.4 m along the wall beside it).
   bool trimToUnproven(TrackedObject& obj, const CostmapGrid& grid, const WorldModel& world) const;
   /// Objects do not interpenetrate: same-class objects, one's camera-hull centroid inside the
   /// other's camera hull, or one a piece of the other (isPieceOf), become the older one.

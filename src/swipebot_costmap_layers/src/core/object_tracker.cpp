@@ -117,8 +117,10 @@ bool ObjectTracker::trimToUnproven(TrackedObject& obj, const CostmapGrid& grid, 
   const double h = 0.5 * grid.resolution();
   std::vector<Point2> corners;
   std::size_t cells = 0;
+  // The camera hull, not the footprint: the footprint's LIDAR growth (a wall beside a vase) is never
+  // proven free, and taken into the camera hull it would grow again by lidar_growth every scan.
   rasterizePolygon(
-      grid, obj.footprint, 0.0,
+      grid, obj.observed, 0.0,
       [&](int i, int j)
       {
         if (world.provenFree(grid.index(i, j), lidar))

@@ -523,6 +523,76 @@ TEST(Tracker, AnUnseenVaseWithAStretchedHullShrinksToWhatIsNotProvenFree)
   }
 }
 
+TEST(Tracker, AnUnseenVaseBesideAWallIsTrimmedWithoutCreepingAlongTheWall)
+{
+  // random:66 (session 44): a glass vase 0.16 m across stood 3 cm off the bottom wall; the LIDAR saw the wall as one
+  // segment touching the vase's camera hull, so its hits up to lidar_growth (0.25 m) from the hull joined the vase's
+  // footprint. Out of view, the trim weighed the footprint: the wall's cells are never proven free, they became the
+  // camera hull, and each scan grew it 0.25 m further: the footprint crept to 2.4 m along the wall in 15 s.
+  const Point2 vase{ 1.88, -0.95 };
+  const double radius = 0.08;
+  const double wall_y = vase.y - radius - 0.03;
+  TrackerOnly t;  // shipped lidar_* defaults, first sight
+  ASSERT_GT(TrackerParams{}.lidar_growth, 0.0);
+  ScanObservation scan;
+  scan.origin = { 0.5, -0.3 };
+  for (double x = -0.5; x <= 4.0; x += 0.01)  // the wall, every 1 cm: one segment
+  {
+    scan.ends.push_back({ x, wall_y });
+    scan.hit.push_back(1);
+  }
+  auto floorAndWall = [&]()  // every cell off the vase and more than a cell off the wall line proven free
+  {
+    const CostmapGrid& g = t.lc.master();
+    WorldModel& w = t.lc.world();
+    for (int j = 0; j < g.sizeY(); ++j)
+    {
+      for (int i = 0; i < g.sizeX(); ++i)
+      {
+        double x, y;
+        g.mapToWorld(i, j, x, y);
+        if (std::hypot(x - vase.x, y - vase.y) > radius + 0.02 && std::fabs(y - wall_y) > g.resolution())
+        {
+          w.free_epoch[g.index(i, j)] = w.epoch;
+        }
+      }
+    }
+  };
+  auto xExtent = [&](const Polygon& p)
+  {
+    double lo = 1e300, hi = -1e300;
+    for (const Point2& v : p)
+    {
+      lo = std::min(lo, v.x);
+      hi = std::max(hi, v.x);
+    }
+    return hi - lo;
+  };
+  Cluster seen;       // stretched along the camera's rays by depth noise, as random:66's was (0.30 x 0.23 m at 4.4 s)
+  seen.class_id = 4;  // glass_vase
+  seen.hull = convexHull({ { 1.80, -1.03 }, { 2.12, -1.03 }, { 2.12, -0.85 }, { 1.80, -0.85 } });
+  seen.centroid = polygonCentroid(seen.hull);
+  seen.area_m2 = polygonArea(seen.hull);
+  seen.num_voxels = 20;
+  t.update({ seen });  // seen once
+  t.tracker.growWithScan(scan, t.lc.world());
+  ASSERT_EQ(t.objects().size(), 1u);
+  const double grown = xExtent(t.objects()[0].footprint);
+  EXPECT_GT(grown, 2 * radius + 0.3) << "control: the wall segment touching the vase grows its footprint";
+  for (int k = 0; k < 20; ++k)  // 2 s out of view, a scan after each update as in the node
+  {
+    floorAndWall();
+    t.update({});
+    t.tracker.growWithScan(scan, t.lc.world());
+    ASSERT_EQ(t.objects().size(), 1u) << "the vase is still there (update " << k << ")";
+    const TrackedObject& o = t.objects()[0];
+    EXPECT_LT(polygonArea(o.observed), 0.9 * seen.area_m2) << "trimmed to what is not proven free (update " << k << ")";
+    EXPECT_LT(xExtent(o.observed), 0.33) << "its camera hull holds the vase, not the wall (update " << k << ")";
+    EXPECT_LE(xExtent(o.footprint), grown + 0.05) << "its footprint does not creep along the wall (update " << k << ")";
+    EXPECT_LT(distanceToPolygon(o.footprint, vase.x, vase.y), 1e-9) << "the vase stays inside its footprint";
+  }
+}
+
 TEST(Tracker, AClusterBecomesAnObjectOnlyOnceSeenConfirmFramesTimes)
 {
   // The shipped default: three frames, each within confirm_window (1 s) of the one before.
