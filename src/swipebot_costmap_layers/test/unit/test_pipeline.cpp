@@ -437,6 +437,25 @@ struct TrackerOnly
   {
     return lc.world().objects;
   }
+  /// Marks proven free (this epoch) every cell whose centre (x, y) satisfies free(x, y).
+  template <typename Free>
+  void proveFree(Free free)
+  {
+    const CostmapGrid& g = lc.master();
+    WorldModel& w = lc.world();
+    for (int j = 0; j < g.sizeY(); ++j)
+    {
+      for (int i = 0; i < g.sizeX(); ++i)
+      {
+        double x, y;
+        g.mapToWorld(i, j, x, y);
+        if (free(x, y))
+        {
+          w.free_epoch[g.index(i, j)] = w.epoch;
+        }
+      }
+    }
+  }
 
   const swipebot_msgs::SemanticClasses classes = test::classes();
   ObjectTracker tracker;
@@ -471,22 +490,7 @@ TEST(Tracker, AnUnseenVaseWithAStretchedHullShrinksToWhatIsNotProvenFree)
   seen.area_m2 = polygonArea(seen.hull);
   seen.num_voxels = 20;
   auto floorRoundTheVase = [&](TrackerOnly& t)  // every cell whose centre lies off the vase proven free
-  {
-    const CostmapGrid& g = t.lc.master();
-    WorldModel& w = t.lc.world();
-    for (int j = 0; j < g.sizeY(); ++j)
-    {
-      for (int i = 0; i < g.sizeX(); ++i)
-      {
-        double x, y;
-        g.mapToWorld(i, j, x, y);
-        if (std::hypot(x - vase.x, y - vase.y) > radius + 0.02)
-        {
-          w.free_epoch[g.index(i, j)] = w.epoch;
-        }
-      }
-    }
-  };
+  { t.proveFree([&](double x, double y) { return std::hypot(x - vase.x, y - vase.y) > radius + 0.02; }); };
   for (const double trim_min_area : { 0.0, 0.01 })
   {
     TrackerParams params = firstSight();
@@ -543,20 +547,8 @@ TEST(Tracker, AnUnseenVaseBesideAWallIsTrimmedWithoutCreepingAlongTheWall)
   }
   auto floorAndWall = [&]()  // every cell off the vase and more than a cell off the wall line proven free
   {
-    const CostmapGrid& g = t.lc.master();
-    WorldModel& w = t.lc.world();
-    for (int j = 0; j < g.sizeY(); ++j)
-    {
-      for (int i = 0; i < g.sizeX(); ++i)
-      {
-        double x, y;
-        g.mapToWorld(i, j, x, y);
-        if (std::hypot(x - vase.x, y - vase.y) > radius + 0.02 && std::fabs(y - wall_y) > g.resolution())
-        {
-          w.free_epoch[g.index(i, j)] = w.epoch;
-        }
-      }
-    }
+    t.proveFree([&](double x, double y)
+                { return std::hypot(x - vase.x, y - vase.y) > radius + 0.02 && std::fabs(y - wall_y) > 0.05; });
   };
   auto xExtent = [&](const Polygon& p)
   {
