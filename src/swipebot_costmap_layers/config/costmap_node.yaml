@@ -49,9 +49,10 @@ tracker:
                                 #    its id; a cluster overlapping the object's camera hull keeps it at any distance.
                                 #    The footprint becomes the new view + the old extent not proven free
   clear_fraction: 0.5           # an unseen object is forgotten once this fraction of its interior cells is proven free,
-  trim_min_area: 0.01           #    unless its cells not proven free still cover this much (m^2): it shrinks to them
-                                #    (the camera's hull of a far object is stretched along its rays by depth noise,
-                                #    random:162: a glass vase forgotten for 26 s while it stood there). 0 = forgotten
+  trim_min_area: 0.01           #    unless its camera hull's cells not proven free still cover this much (m^2): it
+                                #    shrinks to them (the camera's hull of a far object is stretched along its rays by
+                                #    depth noise, random:162: a glass vase forgotten for 26 s while it stood there; the
+                                #    footprint's LIDAR growth does not count, random:66). 0 = forgotten
   # The camera sees a close object only in part; the LIDAR sees its whole near face. The hits of a
   # scan segment (one surface) lying on an object join its footprint, recomputed every scan; a hit
   # nearer to another object's camera hull is never taken.

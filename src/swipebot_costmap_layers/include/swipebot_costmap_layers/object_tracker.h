@@ -20,8 +20,8 @@ struct TrackerParams
   double match_distance{ 0.5 };      ///< m, max centroid distance for a cluster to keep an object's id
                                      ///< (a cluster overlapping an object's camera hull keeps it at any distance)
   double clear_fraction{ 0.5 };      ///< unseen object forgotten when this fraction of its cells is proven free ...
-  double trim_min_area{ 0.01 };      ///< ... unless its cells not proven free still cover this much (m^2): then it
-                                     ///< shrinks to them (0 = forgotten whatever is left)
+  double trim_min_area{ 0.01 };      ///< ... unless its camera hull's cells not proven free still cover this much
+                                     ///< (m^2): then it shrinks to them (0 = forgotten whatever is left)
   double lidar_attach{ 0.04 };       ///< m: a LIDAR segment with lidar_attach_hits hits this close to an
   int lidar_attach_hits{ 3 };        ///<    object's camera hull is a surface of that object
   double lidar_growth{ 0.25 };       ///< m: its hits up to this far from the camera hull join the footprint,

@@ -400,15 +400,21 @@ TEST(Tracker, AMislabelledPatchOfABoxIsPartOfTheBox)
 
 namespace
 {
-Cluster rectCluster(double x0, double y0, double x1, double y1, std::uint8_t class_id = 1)
+/// A cluster of class_id whose hull is the convex hull of points (one 4 cm voxel per 16 cm^2).
+Cluster hullCluster(std::vector<Point2> points, std::uint8_t class_id = 1)
 {
   Cluster c;
   c.class_id = class_id;
-  c.hull = convexHull({ { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } });
+  c.hull = convexHull(std::move(points));
   c.centroid = polygonCentroid(c.hull);
   c.area_m2 = polygonArea(c.hull);
   c.num_voxels = static_cast<std::size_t>(c.area_m2 / (0.04 * 0.04));
   return c;
+}
+
+Cluster rectCluster(double x0, double y0, double x1, double y1, std::uint8_t class_id = 1)
+{
+  return hullCluster({ { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } }, class_id);
 }
 
 /// The tracker alone on a 10 m x 10 m grid, fed hand-made clusters.
@@ -472,23 +478,19 @@ TEST(Tracker, AnUnseenVaseWithAStretchedHullShrinksToWhatIsNotProvenFree)
   // not: weighed whole, the hull was more than half free and the vase was forgotten for 26 s while it stood there.
   const Point2 vase{ 2.61, 0.64 };
   const double radius = 0.08;
-  Cluster seen;
-  seen.class_id = 4;  // glass_vase
-  seen.hull = convexHull({ { 2.53, 0.60 },
-                           { 2.54, 0.58 },
-                           { 2.56, 0.56 },
-                           { 2.69, 0.45 },
-                           { 2.72, 0.46 },
-                           { 2.76, 0.51 },
-                           { 2.83, 0.64 },
-                           { 2.83, 0.72 },
-                           { 2.80, 0.80 },
-                           { 2.74, 0.82 },
-                           { 2.54, 0.71 },
-                           { 2.53, 0.68 } });
-  seen.centroid = polygonCentroid(seen.hull);
-  seen.area_m2 = polygonArea(seen.hull);
-  seen.num_voxels = 20;
+  const Cluster seen = hullCluster({ { 2.53, 0.60 },
+                                     { 2.54, 0.58 },
+                                     { 2.56, 0.56 },
+                                     { 2.69, 0.45 },
+                                     { 2.72, 0.46 },
+                                     { 2.76, 0.51 },
+                                     { 2.83, 0.64 },
+                                     { 2.83, 0.72 },
+                                     { 2.80, 0.80 },
+                                     { 2.74, 0.82 },
+                                     { 2.54, 0.71 },
+                                     { 2.53, 0.68 } },
+                                   4);          // glass_vase
   auto floorRoundTheVase = [&](TrackerOnly& t)  // every cell whose centre lies off the vase proven free
   { t.proveFree([&](double x, double y) { return std::hypot(x - vase.x, y - vase.y) > radius + 0.02; }); };
   for (const double trim_min_area : { 0.0, 0.01 })
@@ -560,12 +562,8 @@ TEST(Tracker, AnUnseenVaseBesideAWallIsTrimmedWithoutCreepingAlongTheWall)
     }
     return hi - lo;
   };
-  Cluster seen;       // stretched along the camera's rays by depth noise, as random:66's was (0.30 x 0.23 m at 4.4 s)
-  seen.class_id = 4;  // glass_vase
-  seen.hull = convexHull({ { 1.80, -1.03 }, { 2.12, -1.03 }, { 2.12, -0.85 }, { 1.80, -0.85 } });
-  seen.centroid = polygonCentroid(seen.hull);
-  seen.area_m2 = polygonArea(seen.hull);
-  seen.num_voxels = 20;
+  // A glass vase's hull stretched along the camera's rays by depth noise, as random:66's was (0.30 x 0.23 m at 4.4 s).
+  const Cluster seen = rectCluster(1.80, -1.03, 2.12, -0.85, 4);
   t.update({ seen });  // seen once
   t.tracker.growWithScan(scan, t.lc.world());
   ASSERT_EQ(t.objects().size(), 1u);
